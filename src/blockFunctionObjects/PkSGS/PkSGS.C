@@ -1,0 +1,425 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling project: library blockFunctionObjects
+\*---------------------------------------------------------------------------*/
+
+#include "PkSGS.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(PkSGS, 0);
+    addToRunTimeSelectionTable(functionObject, PkSGS, dictionary);
+}
+}
+
+const Foam::Enum<Foam::functionObjects::PkSGS::solidRule>
+Foam::functionObjects::PkSGS::solidRuleNames
+({
+    { solidRule::weight, "weight" },
+    { solidRule::exclude, "exclude" },
+    { solidRule::ignore, "ignore" },
+});
+
+
+namespace
+{
+    // Read a bound that is either a number or the word "automatic";
+    // true when automatic
+    bool readBound
+    (
+        const Foam::dictionary& dict,
+        const Foam::word& key,
+        Foam::scalar& value
+    )
+    {
+        using namespace Foam;
+        if (!dict.found(key))
+        {
+            return true;
+        }
+        ITstream& is = dict.lookup(key);
+        token t(is);
+        if (t.isWord() && t.wordToken() == "automatic")
+        {
+            return true;
+        }
+        if (t.isNumber())
+        {
+            value = t.number();
+            return false;
+        }
+        FatalIOErrorInFunction(dict)
+            << "Entry " << key << ": expected a number or 'automatic', got "
+            << t.info() << exit(FatalIOError);
+        return true;
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::tmp<Foam::scalarField>
+Foam::functionObjects::PkSGS::cellWeights() const
+{
+    tmp<scalarField> tw
+    (
+        volumeWeighting_
+      ? tmp<scalarField>(new scalarField(mesh_.V()))
+      : tmp<scalarField>(new scalarField(mesh_.nCells(), 1.0))
+    );
+    scalarField& w = tw.ref();
+
+    if (solid_ != solidRule::ignore && fields_.alphaPtr())
+    {
+        const scalarField fluid(fields_.fluidWeight());
+        forAll(w, celli)
+        {
+            if (solid_ == solidRule::weight)
+            {
+                w[celli] *= fluid[celli];
+            }
+            else if (1 - fluid[celli] >= solidThreshold_)
+            {
+                w[celli] = 0;
+            }
+        }
+    }
+    return tw;
+}
+
+
+bool Foam::functionObjects::PkSGS::setBands
+(
+    const scalarField& P,
+    const scalarField& w
+)
+{
+    if (bandsPtr_.valid())
+    {
+        return true;
+    }
+
+    // Range of P over the counted cells with P > 0
+    scalar pMax = 0;
+    scalar pMin = GREAT;
+    forAll(P, celli)
+    {
+        if (w[celli] > 0 && P[celli] > 0)
+        {
+            pMax = max(pMax, P[celli]);
+            pMin = min(pMin, P[celli]);
+        }
+    }
+    reduce(pMax, maxOp<scalar>());
+    reduce(pMin, minOp<scalar>());
+
+    scalar lo = min_;
+    scalar hi = max_;
+    if (autoMax_)
+    {
+        if (!(pMax > 0))
+        {
+            return false;
+        }
+        hi = pMax;
+    }
+    if (autoMin_)
+    {
+        if (logarithmic_)
+        {
+            lo = hi*Foam::pow(10.0, -decades_);
+        }
+        else
+        {
+            lo = (pMax > 0 && pMin < hi) ? pMin : 0;
+        }
+    }
+    if (!(hi > lo))
+    {
+        if (autoMin_ || autoMax_)
+        {
+            // Degenerate automatic range (uniform P): widen it
+            hi = (hi > 0 ? 2*hi : 1);
+            lo = logarithmic_ ? hi*Foam::pow(10.0, -decades_) : 0;
+        }
+        // else: bandDistribution reports the bad bounds
+    }
+
+    bandsPtr_.reset(new bandDistribution(nBands_, lo, hi, logarithmic_));
+    return true;
+}
+
+
+void Foam::functionObjects::PkSGS::writeFileHeader(Ostream& os)
+{
+    const bandDistribution& bands = bandsPtr_();
+
+    writeHeader(os, "SGS energy production P = 2 nut S:S, S = symm(grad U)");
+    writeHeader(os, "Distribution over the cells: each row sums to 1");
+    writeHeaderValue(os, "U", fields_.UName());
+    writeHeaderValue(os, "nut", fields_.nutName());
+    writeHeaderValue
+    (
+        os,
+        "weighting",
+        word(volumeWeighting_ ? "volume" : "cells")
+    );
+    writeHeaderValue
+    (
+        os,
+        "solid",
+        word
+        (
+            fields_.alphaPtr()
+          ? solidRuleNames[solid_] + " (" + fields_.alphaName() + ")"
+          : word("none (no solid fraction field)")
+        )
+    );
+    if (solid_ == solidRule::exclude)
+    {
+        writeHeaderValue(os, "solidThreshold", solidThreshold_);
+    }
+    writeHeaderValue
+    (
+        os,
+        "bands",
+        word(bands.logarithmic() ? "logarithmic" : "linear")
+    );
+    writeHeaderValue(os, "nBands", bands.nBands());
+    writeHeaderValue(os, "min", bands.edges().first());
+    writeHeaderValue(os, "max", bands.edges().last());
+    writeHeader
+    (
+        os,
+        "below: P < edge0 (includes P = 0); band i: edge(i-1) <= P < edge(i);"
+        " above: P >= edge(nBands)"
+    );
+    {
+        OStringStream edges;
+        edges << "edges";
+        for (const scalar e : bands.edges())
+        {
+            edges << ' ' << e;
+        }
+        writeHeader(os, edges.str());
+    }
+
+    writeCommented(os, "Time");
+    writeTabbed(os, "below");
+    for (label i = 1; i <= bands.nBands(); ++i)
+    {
+        writeTabbed(os, "band" + Foam::name(i));
+    }
+    writeTabbed(os, "above");
+    os  << endl;
+
+    writtenHeader_ = true;
+}
+
+
+void Foam::functionObjects::PkSGS::writeRow
+(
+    Ostream& os,
+    const scalar t,
+    const scalarField& f
+)
+{
+    os  << setw(charWidth()) << Time::timeName(t);
+    for (const scalar x : f)
+    {
+        os  << tab << setw(charWidth()) << x;
+    }
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::PkSGS::PkSGS
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, "PkSGSDistribution", dict),
+    fields_(name, mesh_),
+    resultName_("PkSGS"),
+    nBands_(20),
+    logarithmic_(true),
+    autoMin_(true),
+    autoMax_(true),
+    min_(0),
+    max_(0),
+    decades_(6),
+    volumeWeighting_(false),
+    solid_(solidRule::weight),
+    solidThreshold_(0.5),
+    bandsPtr_(),
+    pendingTimes_()
+{
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::PkSGS::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    writeFile::read(dict);
+    fields_.read(dict);
+
+    resultName_ = dict.getOrDefault<word>("result", "PkSGS");
+
+    nBands_ = dict.getOrDefault<label>("nBands", 20);
+    if (nBands_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry nBands: must be >= 1, got " << nBands_
+            << exit(FatalIOError);
+    }
+
+    const word bands(dict.getOrDefault<word>("bands", "logarithmic"));
+    if (bands != "logarithmic" && bands != "linear")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry bands: logarithmic or linear, got " << bands
+            << exit(FatalIOError);
+    }
+    logarithmic_ = (bands == "logarithmic");
+
+    autoMin_ = readBound(dict, "min", min_);
+    autoMax_ = readBound(dict, "max", max_);
+    decades_ = dict.getOrDefault<scalar>("decades", 6);
+    if (!(decades_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry decades: must be > 0, got " << decades_
+            << exit(FatalIOError);
+    }
+    if (!autoMin_ && !autoMax_ && !(max_ > min_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entries min, max: need min < max, got " << min_ << ", "
+            << max_ << exit(FatalIOError);
+    }
+    if (logarithmic_ && !autoMin_ && !(min_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry min: logarithmic bands need min > 0, got " << min_
+            << exit(FatalIOError);
+    }
+
+    const word weighting(dict.getOrDefault<word>("weighting", "cells"));
+    if (weighting != "cells" && weighting != "volume")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry weighting: cells or volume, got " << weighting
+            << exit(FatalIOError);
+    }
+    volumeWeighting_ = (weighting == "volume");
+
+    solid_ = solidRuleNames.getOrDefault("solid", dict, solidRule::weight);
+    solidThreshold_ = dict.getOrDefault<scalar>("solidThreshold", 0.5);
+
+    // New settings: new bands
+    bandsPtr_.clear();
+
+    return true;
+}
+
+
+bool Foam::functionObjects::PkSGS::execute()
+{
+    const volSymmTensorField S(fields_.S());
+    const volScalarField* nut = fields_.nutPtr();
+
+    tmp<volScalarField> tP
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                resultName_,
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh_,
+            dimensionedScalar(sqr(dimVelocity)/dimTime, Zero)
+        )
+    );
+    if (nut)
+    {
+        tP.ref() = 2*(*nut)*magSqr(S);
+    }
+
+    return store(resultName_, tP);
+}
+
+
+bool Foam::functionObjects::PkSGS::write()
+{
+    const volScalarField* Pptr = findObject<volScalarField>(resultName_);
+    if (!Pptr)
+    {
+        return false;
+    }
+    const volScalarField& P = *Pptr;
+
+    if (mesh_.time().writeTime() || functionObject::postProcess)
+    {
+        Log << type() << " " << name() << " write: writing field "
+            << resultName_ << endl;
+        P.write();
+    }
+
+    const scalarField w(cellWeights());
+    const scalar t = mesh_.time().timeOutputValue();
+
+    if (!setBands(P.primitiveField(), w))
+    {
+        // Automatic bounds not known yet: P = 0 in all counted cells
+        pendingTimes_.append(t);
+        return true;
+    }
+
+    scalarField f(bandsPtr_->binWeights(P.primitiveField(), w));
+    Pstream::listCombineGather(f, plusEqOp<scalar>());
+    Pstream::listCombineScatter(f);
+    bandDistribution::normalise(f);
+
+    if (writeToFile())
+    {
+        if (!writtenHeader_)
+        {
+            writeFileHeader(file());
+        }
+        // Rows of the times before the bounds were known: all below
+        scalarField allBelow(f.size(), Zero);
+        allBelow[0] = 1;
+        for (const scalar tp : pendingTimes_)
+        {
+            writeRow(file(), tp, allBelow);
+        }
+        writeRow(file(), t, f);
+    }
+    pendingTimes_.clear();
+
+    Log << type() << " " << name() << " write:" << nl
+        << "    max(" << resultName_ << ") = " << gMax(P.primitiveField())
+        << ", fraction below/above the bands = " << f.first() << " / "
+        << f.last() << endl;
+
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,173 @@
+"""Check PkSGS and strainRateStatistics against an independent computation.
+
+The mesh is the case's uniform 24 x 16 x 1 grid (cyclic in x, no-slip walls
+in y, empty in z), on which Gauss linear grad(U) is, cell by cell,
+    dU/dx = (U[i+1] - U[i-1]) / (2 dx)              (periodic in i)
+    dU/dy = (U_f(j+1/2) - U_f(j-1/2)) / dx,  U_f = mean of the two cells,
+            U_f = 0 on the walls
+so P = 2 nut S:S and |S| = sqrt(2 S:S) can be recomputed from the written U
+and nut to round-off on every cell.  Also checks that every row of each
+distribution table sums to 1 and equals the binning of the written P field
+with the edges and weights the header states.
+
+Usage: check.py <case dir>; exit 0 when all checks pass."""
+import glob
+import os
+import sys
+import numpy as np
+from foamAscii import read_internal_field, read_table
+
+NX, NY, DX, DEPTH = 24, 16, 1.0 / 16, 0.0625
+N = NX * NY
+V = DX * DX * DEPTH
+TOL = 1e-10            # relative, round-off of 17-digit ASCII fields
+failures = []
+
+
+def check(what, value, lo, hi):
+    ok = lo <= value <= hi
+    print('%-58s %-4s %.6g (allowed %.3g .. %.3g)'
+          % (what, 'ok' if ok else 'FAIL', value, lo, hi))
+    if not ok:
+        failures.append(what)
+
+
+def strain(U):
+    """S:S per cell from Gauss linear gradient on the uniform mesh."""
+    u = U[:, :2].reshape(NY, NX, 2)
+    ddx = (np.roll(u, -1, axis=1) - np.roll(u, 1, axis=1)) / (2 * DX)
+    faces = np.zeros((NY + 1, NX, 2))            # faces j-1/2, walls = 0
+    faces[1:NY] = 0.5 * (u[1:] + u[:-1])
+    ddy = (faces[1:] - faces[:-1]) / DX
+    # G[i][j] = d u_j / d x_i
+    Sxx = ddx[..., 0]
+    Syy = ddy[..., 1]
+    Sxy = 0.5 * (ddx[..., 1] + ddy[..., 0])
+    return (Sxx ** 2 + Syy ** 2 + 2 * Sxy ** 2).ravel()
+
+
+def bins(P, w, edges):
+    """Fractions below / bands / above (bands: edge(i-1) <= P < edge(i))."""
+    k = np.searchsorted(edges, P, side='right')   # 0: below, n+1: above
+    k[~(P >= edges[0])] = 0
+    f = np.bincount(k, weights=w, minlength=len(edges) + 1)
+    return f / f.sum()
+
+
+def table(case, name, fname):
+    paths = glob.glob(os.path.join(case, 'postProcessing', name, '*', fname))
+    if len(paths) != 1:
+        failures.append('table ' + name)
+        print('FAIL: table %s/%s not found (or several)' % (name, fname))
+        return None, np.zeros((0, 1)), []
+    return read_table(paths[0])
+
+
+def edges_of(header):
+    for h in header:
+        if h.startswith('edges'):
+            return np.array([float(x) for x in h.split()[1:]])
+    raise RuntimeError('no edges in header')
+
+
+def row_at(rows, t):
+    i = np.argmin(abs(rows[:, 0] - t))
+    if abs(rows[i, 0] - t) > 1e-9:
+        raise RuntimeError('no row at t = %g' % t)
+    return rows[i]
+
+
+def main(case):
+    times = sorted(d for d in os.listdir(case)
+                   if os.path.isfile(os.path.join(case, d, 'PkSGS')))
+    check('number of written times with PkSGS', len(times), 2, 2)
+
+    _, dist, dhead = table(case, 'PkSGS1', 'PkSGSDistribution.dat')
+    _, stat, _ = table(case, 'strainRate1', 'strainRateStatistics.dat')
+    check('PkSGS1 rows (one per time step)', len(dist), 10, 10)
+    check('strainRate1 rows (one per time step)', len(stat), 10, 10)
+    if len(dist):
+        check('PkSGS1 max |row sum - 1|',
+              np.max(abs(dist[:, 1:].sum(axis=1) - 1)), 0, 1e-12)
+    edges = edges_of(dhead)
+
+    for t in times:
+        U = read_internal_field(os.path.join(case, t, 'U'), N)
+        nut = read_internal_field(os.path.join(case, t, 'nut'), N)
+        P = read_internal_field(os.path.join(case, t, 'PkSGS'), N)
+        SS = strain(U)
+        Pref = 2 * nut * SS
+        scale = np.max(abs(Pref))
+        check('t=%s max|P - 2 nut S:S| / max P (all cells)' % t,
+              np.max(abs(P - Pref)) / scale, 0, TOL)
+        check('t=%s max P (must be a real LES field)' % t, scale, 1e-4, 1)
+
+        magS = np.sqrt(2 * SS)
+        row = row_at(stat, float(t))
+        check('t=%s fluidVolume' % t, row[1] / (N * V) - 1, -TOL, TOL)
+        check('t=%s mean|S| rel. error' % t, row[2] / magS.mean() - 1,
+              -TOL, TOL)
+        check('t=%s max|S| rel. error' % t, row[3] / magS.max() - 1,
+              -TOL, TOL)
+        check('t=%s mean nut rel. error' % t, row[4] / nut.mean() - 1,
+              -TOL, TOL)
+        check('t=%s mean P rel. error' % t, row[5] / Pref.mean() - 1,
+              -TOL, TOL)
+
+        f = bins(P, np.ones(N), edges)
+        check('t=%s distribution vs independent binning' % t,
+              np.max(abs(row_at(dist, float(t))[1:] - f)), 0, 1e-12)
+
+    # Post-processing pass with a solid fraction and a cellZone
+    t = times[-1]
+    phi = read_internal_field(os.path.join(case, t, 'alpha.solid'), N)
+    P = read_internal_field(os.path.join(case, t, 'PkSGS'), N)
+    U = read_internal_field(os.path.join(case, t, 'U'), N)
+    nut = read_internal_field(os.path.join(case, t, 'nut'), N)
+    magS = np.sqrt(2 * strain(U))
+    check('solid cells in the alpha field', np.sum(phi > 0.999), 10, N)
+
+    for name, w, n in [('PkSGSvolume', V * (1 - phi), 8),
+                       ('PkSGSexclude', (phi < 0.5).astype(float), 10)]:
+        _, rows, head = table(case, name, 'PkSGSDistribution.dat')
+        if not len(rows):
+            continue
+        e = edges_of(head)
+        check(name + ' number of bands', len(e) - 1, n, n)
+        check(name + ' |row sum - 1|', abs(rows[-1, 1:].sum() - 1), 0, 1e-12)
+        check(name + ' vs independent binning',
+              np.max(abs(rows[-1, 1:] - bins(P, w, e))), 0, 1e-12)
+
+    w = 1 - phi
+    _, rows, _ = table(case, 'strainRateFluid', 'strainRateStatistics.dat')
+    if len(rows):
+        check('fluid-weighted fluidVolume rel. error',
+              rows[-1, 1] / (V * w.sum()) - 1, -TOL, TOL)
+        check('fluid-weighted mean|S| rel. error',
+              rows[-1, 2] / (np.sum(w * magS) / w.sum()) - 1, -TOL, TOL)
+        check('fluid-weighted mean nut rel. error',
+              rows[-1, 4] / (np.sum(w * nut) / w.sum()) - 1, -TOL, TOL)
+        check('fluid-weighted mean|S| differs from the plain mean',
+              abs(rows[-1, 2] / magS.mean() - 1), 1e-3, 1)
+
+    i, j = np.meshgrid(np.arange(NX), np.arange(NY))
+    x, y = ((i.ravel() + 0.5) * DX, (j.ravel() + 0.5) * DX)
+    zone = (x > 0.3) & (x < 0.9) & (y > 0.2) & (y < 0.7)
+    _, rows, _ = table(case, 'strainRateZone', 'strainRateStatistics.dat')
+    if len(rows):
+        check('cellZone volume rel. error',
+              rows[-1, 1] / (V * zone.sum()) - 1, -TOL, TOL)
+        check('cellZone mean|S| rel. error',
+              rows[-1, 2] / magS[zone].mean() - 1, -TOL, TOL)
+        check('cellZone max|S| rel. error',
+              rows[-1, 3] / magS[zone].max() - 1, -TOL, TOL)
+
+    if failures:
+        print('FAILED: %d checks: %s' % (len(failures), ', '.join(failures)))
+        return 1
+    print('all checks passed')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv[1]))

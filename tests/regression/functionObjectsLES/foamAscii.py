@@ -1,0 +1,69 @@
+"""Minimal readers for the ASCII OpenFOAM files this check uses (fields with
+a nonuniform or uniform internalField; postProcessing tables)."""
+import re
+import numpy as np
+
+
+def read_internal_field(path, ncells):
+    """internalField of a volScalarField or volVectorField as an array
+    (ncells,) or (ncells, 3)."""
+    text = open(path).read()
+    m = re.search(r'internalField\s+uniform\s+([^;]+);', text)
+    if m:
+        v = m.group(1).strip()
+        if v.startswith('('):
+            vec = np.array([float(x) for x in v.strip('()').split()])
+            return np.tile(vec, (ncells, 1))
+        return np.full(ncells, float(v))
+    m = re.search(r'internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(',
+                  text)
+    if not m:
+        raise RuntimeError('no internalField in ' + path)
+    kind, n = m.group(1), int(m.group(2))
+    body = text[m.end():]
+    lines = body.split('\n', n + 1)
+    if lines[0].strip() == '':
+        lines = body.lstrip('\n').split('\n', n + 1)
+    if kind == 'scalar':
+        vals = np.array(lines[:n], dtype=float)
+    else:
+        vals = np.array([l.strip().strip('()').split() for l in lines[:n]],
+                        dtype=float)
+    if len(vals) != ncells:
+        raise RuntimeError('%s: %d values, expected %d' % (path, len(vals),
+                                                           ncells))
+    return vals
+
+
+def read_table(path):
+    """A postProcessing table: (column names, rows as 2D array, header
+    lines)."""
+    header, rows, names = [], [], None
+    for line in open(path):
+        if line.startswith('#'):
+            header.append(line[1:].strip())
+            continue
+        if line.strip():
+            rows.append([float(x) for x in line.split()])
+    # the last header line holds the column names (tab separated)
+    for h in reversed(header):
+        if h.startswith('Time'):
+            names = h.split()
+            break
+    return names, np.array(rows), header
+
+
+def write_field(path, name, cls, dims, values, boundary):
+    """Write a field with a nonuniform internalField."""
+    with open(path, 'w') as f:
+        f.write('FoamFile { version 2.0; format ascii; class %s; '
+                'object %s; }\n' % (cls, name))
+        f.write('dimensions %s;\n' % dims)
+        f.write('internalField nonuniform List<%s> %d\n(\n'
+                % ('vector' if values.ndim == 2 else 'scalar', len(values)))
+        for v in values:
+            if values.ndim == 2:
+                f.write('(%.17g %.17g %.17g)\n' % tuple(v))
+            else:
+                f.write('%.17g\n' % v)
+        f.write(');\nboundaryField\n{\n%s\n}\n' % boundary)
