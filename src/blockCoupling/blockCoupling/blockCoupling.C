@@ -1,0 +1,743 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling project: src/blockCoupling
+\*---------------------------------------------------------------------------*/
+
+#include "blockCoupling.H"
+#include "fvc.H"
+#include "zeroGradientFvPatchFields.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(blockCoupling, 0);
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    inline Foam::vector foamVector(const clumpDEM::vector& v)
+    {
+        return Foam::vector(v.x(), v.y(), v.z());
+    }
+
+    inline clumpDEM::vector demVector(const Foam::vector& v)
+    {
+        return clumpDEM::vector(v.x(), v.y(), v.z());
+    }
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+Foam::scalar Foam::blockCoupling::density(const label b) const
+{
+    return blocks_.world().materialOf(b).density;
+}
+
+
+Foam::tensor Foam::blockCoupling::inertiaWorld(const label b) const
+{
+    const clumpDEM::world::block& B = blocks_.world().blockAt(b);
+    const clumpDEM::tensor R = B.q.toRotationMatrix();
+    const clumpDEM::tensor I = R*B.inertiaBody*R.transpose();
+
+    tensor T;
+    for (direction i = 0; i < 3; ++i)
+    {
+        for (direction j = 0; j < 3; ++j)
+        {
+            T(i, j) = I(i, j);
+        }
+    }
+    return T;
+}
+
+
+Foam::vector Foam::blockCoupling::solveInertia
+(
+    const tensor& I,
+    const vector& y
+) const
+{
+    if (fraction_.twoD())
+    {
+        // Rotation about the empty axis only
+        const Vector<label>& gD = mesh_.geometricD();
+        vector x(Zero);
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (gD[d] < 0 && mag(I(d, d)) > VSMALL)
+            {
+                x[d] = y[d]/I(d, d);
+            }
+        }
+        return x;
+    }
+
+    if (mag(det(I)) < VSMALL)
+    {
+        return Zero;
+    }
+    return inv(I) & y;
+}
+
+
+Foam::vector Foam::blockCoupling::inPlane(const vector& v) const
+{
+    vector w(v);
+    if (fraction_.twoD())
+    {
+        const Vector<label>& gD = mesh_.geometricD();
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (gD[d] < 0)
+            {
+                w[d] = 0;
+            }
+        }
+    }
+    return w;
+}
+
+
+void Foam::blockCoupling::planar(vector& F, vector& T) const
+{
+    if (fraction_.twoD())
+    {
+        const Vector<label>& gD = mesh_.geometricD();
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (gD[d] < 0)
+            {
+                F[d] = 0;
+            }
+            else
+            {
+                T[d] = 0;
+            }
+        }
+    }
+}
+
+
+void Foam::blockCoupling::checkResolution() const
+{
+    const clumpDEM::world& w = blocks_.world();
+    const boundBox& bb = mesh_.bounds();
+
+    for (label b = 0; b < w.nBlocks(); ++b)
+    {
+        const std::vector<clumpDEM::element>& els = w.shapeOf(b).elements();
+
+        for (label e = 0; e < label(els.size()); ++e)
+        {
+            point x = foamVector(w.elementCentre(b, e));
+            if (fraction_.twoD())
+            {
+                // The mesh's mid-plane
+                const Vector<label>& gD = mesh_.geometricD();
+                for (direction d = 0; d < 3; ++d)
+                {
+                    if (gD[d] < 0)
+                    {
+                        x[d] = 0.5*(bb.min()[d] + bb.max()[d]);
+                    }
+                }
+            }
+
+            const label celli = mesh_.findCell(x);
+            scalar h = (celli >= 0 ? fraction_.cellSize(celli) : -1);
+            reduce(h, maxOp<scalar>());
+
+            if (h <= 0)
+            {
+                continue;   // outside the mesh: blockSystem's check
+            }
+
+            const scalar d = 2*els[e].radius;
+            if (d < h)
+            {
+                FatalIOErrorInFunction(blocks_.dict())
+                    << "constant/blockProperties: block " << b
+                    << " (" << blocks_.blockNames()[b] << ", shape " << w.shapeOf(b).name() << "), element "
+                    << e << ": diameter " << d << " is smaller than one cell"
+                    << " (cell size " << h << " at " << x << ", "
+                    << d/h << " cells per diameter). Refine the mesh or"
+                    << " enlarge the element." << exit(FatalIOError);
+            }
+            else if (d < 2*h)
+            {
+                WarningInFunction
+                    << "constant/blockProperties: block " << b
+                    << " (" << blocks_.blockNames()[b] << ", shape " << w.shapeOf(b).name() << "), element "
+                    << e << ": diameter " << d << " is resolved by only "
+                    << d/h << " cells (cell size " << h << "); at least 2"
+                    << " and preferably 16 cells per diameter are needed"
+                    << " for the forces." << endl;
+            }
+        }
+    }
+}
+
+
+void Foam::blockCoupling::openOutput()
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    const fileName dir
+    (
+        mesh_.time().globalPath()/"postProcessing"/"blockCoupling"
+       /mesh_.time().timeName()
+    );
+    mkDir(dir);
+    outPtr_.reset(new OFstream(dir/"blocks.dat"));
+    outPtr_().precision(10);
+    outPtr_()
+        << "# time block x y z vx vy vz omegax omegay omegaz"
+        << " Fflowx Fflowy Fflowz Tflowx Tflowy Tflowz massDisc/mass" << nl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
+:
+    mesh_(mesh),
+    blocks_(blocks),
+    dict_
+    (
+        IOobject
+        (
+            "couplingProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    fraction_
+    (
+        mesh,
+        dict_.getOrDefault<label>
+        (
+            "nSubSample",
+            mesh.nGeometricD() == 2 ? 8 : 4
+        )
+    ),
+    maxBlockCourant_(dict_.getOrDefault<scalar>("maxBlockCourant", 0.1)),
+    maxVelocity_(dict_.get<scalar>("maxVelocity")),
+    muSolid_
+    (
+        "muSolid",
+        dimDynamicViscosity,
+        dict_.getOrDefault<scalar>("muSolid", 0)
+    ),
+    contactBodyForce_(dict_.getOrDefault<bool>("contactBodyForce", true)),
+    nReport_(dict_.getOrDefault<label>("nReport", 5)),
+    alpha_
+    (
+        IOobject
+        (
+            "alpha.solid",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    rhoSolid_
+    (
+        IOobject
+        (
+            "rhoSolid",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimDensity, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    rhoSolidA_
+    (
+        IOobject
+        (
+            "rhoSolidA",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimForce/dimVolume, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    fRot_
+    (
+        IOobject
+        (
+            "fContactRotation",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimForce/dimVolume, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    fContactf_
+    (
+        IOobject
+        (
+            "fContactf",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimForce/dimVolume, Zero)
+    )
+{
+    const label nB = blocks_.world().nBlocks();
+
+    if (fraction_.nSubSample() < 1 || dict_.getOrDefault<label>("nSubSample", 1) < 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Entry nSubSample in " << dict_.objectPath()
+            << " must be >= 1" << exit(FatalIOError);
+    }
+    if (maxBlockCourant_ <= 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Entry maxBlockCourant = " << maxBlockCourant_ << " in "
+            << dict_.objectPath() << " must be positive"
+            << exit(FatalIOError);
+    }
+    if (maxVelocity_ <= 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Entry maxVelocity = " << maxVelocity_ << " in "
+            << dict_.objectPath() << " must be positive"
+            << exit(FatalIOError);
+    }
+    if (muSolid_.value() < 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Entry muSolid = " << muSolid_.value() << " in "
+            << dict_.objectPath() << " must not be negative"
+            << exit(FatalIOError);
+    }
+
+    cells_.setSize(nB);
+    phi_.setSize(nB);
+    centroids_.setSize(nB);
+    massDisc_.setSize(nB, 0);
+    hMin_.setSize(nB, GREAT);
+    Fflow_.setSize(nB, Zero);
+    Tflow_.setSize(nB, Zero);
+
+    Info<< "blockCoupling: " << nB << " blocks, "
+        << (fraction_.twoD() ? "2D (discs)" : "3D (spheres)")
+        << ", solid fraction by sub-sampling with nSubSample = "
+        << fraction_.nSubSample()
+        << ", contact body force " << (contactBodyForce_ ? "on" : "off")
+        << nl << endl;
+
+    checkResolution();
+
+    update();
+
+    openOutput();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::blockCoupling::update()
+{
+    const clumpDEM::world& w = blocks_.world();
+    const label nB = w.nBlocks();
+    const scalarField& V = mesh_.V();
+
+    scalarField& alpha = alpha_.primitiveFieldRef();
+    scalarField& rhoS = rhoSolid_.primitiveFieldRef();
+    alpha = 0;
+    rhoS = 0;
+
+    DynamicList<label> cells;
+    DynamicList<scalar> frac;
+    DynamicList<point> cents;
+
+    for (label b = 0; b < nB; ++b)
+    {
+        const std::vector<clumpDEM::element>& els = w.shapeOf(b).elements();
+        pointField centres(els.size());
+        scalarField radii(els.size());
+        forAll(centres, e)
+        {
+            centres[e] = foamVector(w.elementCentre(b, e));
+            radii[e] = els[e].radius;
+        }
+
+        fraction_.cover(centres, radii, cells, frac, cents);
+
+        cells_[b] = cells;
+        phi_[b] = frac;
+        centroids_[b] = cents;
+
+        const scalar rhob = density(b);
+        scalar M = 0;
+        scalar h = GREAT;
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            alpha[c] += frac[i];
+            rhoS[c] += rhob*frac[i];
+            M += rhob*frac[i]*V[c];
+            h = min(h, fraction_.cellSize(c));
+        }
+        massDisc_[b] = M;
+        hMin_[b] = h;
+    }
+
+    reduce(massDisc_, sumOp<scalarField>());
+    Pstream::listCombineGather(hMin_, minEqOp<scalar>());
+    Pstream::listCombineScatter(hMin_);
+
+    alpha = min(alpha, scalar(1));
+    alpha_.correctBoundaryConditions();
+    rhoSolid_.correctBoundaryConditions();
+}
+
+
+void Foam::blockCoupling::updateContactForce()
+{
+    const clumpDEM::world& w = blocks_.world();
+    const label nB = w.nBlocks();
+
+    vectorField& rA = rhoSolidA_.primitiveFieldRef();
+    vectorField& fR = fRot_.primitiveFieldRef();
+    rA = Zero;
+    fR = Zero;
+
+    if (contactBodyForce_)
+    {
+        for (label b = 0; b < nB; ++b)
+        {
+            const clumpDEM::world::block& B = w.blockAt(b);
+            if (B.mass <= 0)
+            {
+                continue;
+            }
+            vector Fc = foamVector(B.fContact);
+            vector Tc = foamVector(B.tContact);
+            planar(Fc, Tc);
+
+            const vector a = Fc/B.mass;
+            const vector dw = solveInertia(inertiaWorld(b), Tc);
+            const point xb = foamVector(B.x);
+            const scalar rhob = density(b);
+
+            const labelList& cells = cells_[b];
+            forAll(cells, i)
+            {
+                const label c = cells[i];
+                const scalar wc = rhob*phi_[b][i];
+                rA[c] += wc*a;
+                fR[c] += wc*(dw ^ (centroids_[b][i] - xb));
+            }
+        }
+    }
+
+    rhoSolidA_.correctBoundaryConditions();
+    fRot_.correctBoundaryConditions();
+
+    // Face acceleration: solid-density weighted mean of the two sides
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const scalarField& rS = rhoSolid_.primitiveField();
+
+    surfaceVectorField af
+    (
+        IOobject("aContactf", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedVector(dimAcceleration, Zero)
+    );
+    vectorField& afI = af.primitiveFieldRef();
+    forAll(own, facei)
+    {
+        const scalar s = rS[own[facei]] + rS[nei[facei]];
+        if (s > VSMALL)
+        {
+            afI[facei] = (rA[own[facei]] + rA[nei[facei]])/s;
+        }
+    }
+    forAll(af.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& rSp = rhoSolid_.boundaryField()[patchi];
+        const fvPatchVectorField& rAp = rhoSolidA_.boundaryField()[patchi];
+        fvsPatchVectorField& afp = af.boundaryFieldRef()[patchi];
+
+        const scalarField rSi(rSp.patchInternalField());
+        const vectorField rAi(rAp.patchInternalField());
+        scalarField rSn(rSi);
+        vectorField rAn(rAi);
+        if (rSp.coupled())
+        {
+            rSn = rSp.patchNeighbourField();
+            rAn = rAp.patchNeighbourField();
+        }
+        forAll(afp, i)
+        {
+            const scalar s = rSi[i] + rSn[i];
+            afp[i] = (s > VSMALL ? (rAi[i] + rAn[i])/s : vector::zero);
+        }
+    }
+
+    fContactf_ =
+        -(af & mesh_.Cf())*fvc::snGrad(rhoSolid_)
+      + (fvc::interpolate(fRot_) & mesh_.Sf())/mesh_.magSf();
+}
+
+
+void Foam::blockCoupling::setFlowForces
+(
+    const volVectorField& U,
+    const volVectorField& U0,
+    const uniformDimensionedVectorField& g
+)
+{
+    clumpDEM::world& w = blocks_.world();
+    const label nB = w.nBlocks();
+    const scalarField& V = mesh_.V();
+    const scalar dt = mesh_.time().deltaTValue();
+    const vector gv = g.value();
+
+    // Per block: [mass, first moment, momentum change, angular, inertia]
+    scalarField M(nB, 0);
+    vectorField S(nB, Zero);
+    vectorField P(nB, Zero);
+    vectorField L(nB, Zero);
+    tensorField I(nB, Zero);
+
+    for (label b = 0; b < nB; ++b)
+    {
+        const point xb = foamVector(w.blockAt(b).x);
+        const scalar rhob = density(b);
+        const labelList& cells = cells_[b];
+
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            const scalar wc = rhob*phi_[b][i]*V[c];
+            const vector r = inPlane(centroids_[b][i] - xb);
+
+            const vector a = (U[c] - U0[c])/dt - gv;
+
+            M[b] += wc;
+            S[b] += wc*r;
+            P[b] += wc*a;
+            L[b] += wc*(r ^ a);
+            I[b] += wc*(magSqr(r)*tensor::I - sqr(r));
+        }
+    }
+
+    reduce(M, sumOp<scalarField>());
+    reduce(S, sumOp<vectorField>());
+    reduce(P, sumOp<vectorField>());
+    reduce(L, sumOp<vectorField>());
+    reduce(I, sumOp<tensorField>());
+
+    for (label b = 0; b < nB; ++b)
+    {
+        clumpDEM::world::block& B = w.blockAt(b);
+
+        vector F(Zero);
+        vector T(Zero);
+
+        if (M[b] > VSMALL && !B.fixed)
+        {
+            // About the discrete centre of mass
+            const vector s = S[b]/M[b];
+            const vector Ld = L[b] - (s ^ P[b]);
+            const tensor Id = I[b] - M[b]*(magSqr(s)*tensor::I - sqr(s));
+
+            const vector aMean = P[b]/M[b];           // <Du/Dt> - g
+            const vector dw = solveInertia(Id, Ld);   // angular acceleration
+
+            F = B.mass*aMean;
+            T = inertiaWorld(b) & dw;
+            planar(F, T);
+
+            if (contactBodyForce_)
+            {
+                // Already applied in the flow step
+                vector Fc = foamVector(B.fContact);
+                vector Tc = foamVector(B.tContact);
+                planar(Fc, Tc);
+                F -= Fc;
+                T -= Tc;
+            }
+
+            // Hydrodynamic force and torque (without gravity), reported
+            Fflow_[b] = F + B.mass*inPlane(gv);
+            Tflow_[b] = T;
+        }
+        else
+        {
+            Fflow_[b] = Zero;
+            Tflow_[b] = Zero;
+        }
+
+        w.setExternal(b, demVector(F), demVector(T));
+    }
+}
+
+
+void Foam::blockCoupling::correctVelocity(volVectorField& U) const
+{
+    const clumpDEM::world& w = blocks_.world();
+    const label nB = w.nBlocks();
+
+    vectorField& Ui = U.primitiveFieldRef();
+
+    // Sum of phi_b u_b and of phi_b per cell (blocks may share cells)
+    Map<scalar> phiSum;
+    Map<vector> uSum;
+
+    for (label b = 0; b < nB; ++b)
+    {
+        const labelList& cells = cells_[b];
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            const vector ub =
+                inPlane(foamVector(w.velocityAt(b, demVector(centroids_[b][i]))));
+            phiSum(c) += phi_[b][i];
+            uSum(c) += phi_[b][i]*ub;
+        }
+    }
+
+    forAllConstIters(phiSum, iter)
+    {
+        const label c = iter.key();
+        const scalar s = iter.val();
+        const scalar a = min(s, scalar(1));
+        Ui[c] = (a/s)*uSum[c] + (1 - a)*Ui[c];
+    }
+
+    U.correctBoundaryConditions();
+}
+
+
+Foam::scalar Foam::blockCoupling::maxDeltaT() const
+{
+    const clumpDEM::world& w = blocks_.world();
+    scalar dt = GREAT;
+
+    for (label b = 0; b < w.nBlocks(); ++b)
+    {
+        const clumpDEM::world::block& B = w.blockAt(b);
+        const scalar speed =
+            mag(foamVector(B.v))
+          + mag(foamVector(B.omega))*w.shapeOf(b).boundingRadius();
+
+        if (speed > VSMALL && hMin_[b] < GREAT)
+        {
+            dt = min(dt, maxBlockCourant_*hMin_[b]/speed);
+        }
+    }
+    return dt;
+}
+
+
+void Foam::blockCoupling::checkDivergence(const volVectorField& U) const
+{
+    const scalar Umax = gMax(mag(U.primitiveField())());
+
+    if (!std::isfinite(Umax) || Umax > maxVelocity_)
+    {
+        FatalErrorInFunction
+            << "The mixture velocity diverged at time "
+            << mesh_.time().timeName() << ": max |U| = " << Umax
+            << " exceeds maxVelocity = " << maxVelocity_ << " of "
+            << dict_.objectPath() << ". Reduce the time step (maxCo,"
+            << " maxBlockCourant) or check the case." << exit(FatalError);
+    }
+
+    const clumpDEM::world& w = blocks_.world();
+    for (label b = 0; b < w.nBlocks(); ++b)
+    {
+        const clumpDEM::world::block& B = w.blockAt(b);
+        const bool ok =
+            B.x.allFinite() && B.v.allFinite() && B.omega.allFinite()
+         && B.q.coeffs().allFinite();
+
+        if (!ok || mag(foamVector(B.v)) > maxVelocity_)
+        {
+            FatalErrorInFunction
+                << "Block " << b << " diverged at time "
+                << mesh_.time().timeName() << ": x = " << foamVector(B.x)
+                << ", v = " << foamVector(B.v) << ", omega = "
+                << foamVector(B.omega) << " (maxVelocity = " << maxVelocity_
+                << " of " << dict_.objectPath() << ")" << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::blockCoupling::report()
+{
+    const clumpDEM::world& w = blocks_.world();
+    const label nB = w.nBlocks();
+
+    for (label b = 0; b < min(nB, nReport_); ++b)
+    {
+        const clumpDEM::world::block& B = w.blockAt(b);
+        Info<< "Block " << b << ": x = " << foamVector(B.x)
+            << " v = " << foamVector(B.v)
+            << " omega = " << foamVector(B.omega)
+            << " Fflow = " << Fflow_[b]
+            << " Fcontact = " << foamVector(B.fContact)
+            << " cells = " << returnReduce(cells_[b].size(), sumOp<label>())
+            << " mDisc/m = " << (B.mass > 0 ? massDisc_[b]/B.mass : 0)
+            << endl;
+    }
+
+    if (outPtr_.valid())
+    {
+        OFstream& os = outPtr_();
+        for (label b = 0; b < nB; ++b)
+        {
+            const clumpDEM::world::block& B = w.blockAt(b);
+            const vector x(foamVector(B.x));
+            const vector v(foamVector(B.v));
+            const vector om(foamVector(B.omega));
+            os  << mesh_.time().value() << ' ' << b << ' '
+                << x.x() << ' ' << x.y() << ' ' << x.z() << ' '
+                << v.x() << ' ' << v.y() << ' ' << v.z() << ' '
+                << om.x() << ' ' << om.y() << ' ' << om.z() << ' '
+                << Fflow_[b].x() << ' ' << Fflow_[b].y() << ' '
+                << Fflow_[b].z() << ' '
+                << Tflow_[b].x() << ' ' << Tflow_[b].y() << ' '
+                << Tflow_[b].z() << ' '
+                << (B.mass > 0 ? massDisc_[b]/B.mass : 0) << nl;
+        }
+        os.flush();
+    }
+}
+
+
+// ************************************************************************* //

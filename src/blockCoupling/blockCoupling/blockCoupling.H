@@ -1,0 +1,340 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling project: src/blockCoupling
+-------------------------------------------------------------------------------
+Class
+    Foam::blockCoupling
+
+Description
+    OpenFOAM side of the mixture-DEM coupling of blockSettlingFoam
+    (method.md sections 2-4; paper eq. 5, 6, 9-11, 16).
+
+    Per block b (a rigid clump of elements, density rho_b) it keeps the cells
+    the block covers (this processor's part), their covered fractions
+    phi_b,c and covered-part centroids x_c (see solidFraction), and from them
+
+    Solid fraction and mixture density (eq. 5):
+    \verbatim
+        alpha.solid = min(1, sum_b phi_b)
+        rhoSolid    = sum_b rho_b phi_b
+        rho         = (1 - alpha.solid) rho_l + rhoSolid       (solver)
+    \endverbatim
+
+    Hydrodynamic force and torque (eq. 9-11), with the change of the
+    mixture velocity over the flow step as Du/Dt:
+    \verbatim
+        w_c   = rho_b phi_b,c V_c,         M_b = sum w_c   (discrete mass)
+        a_c   = (U_c - U0_c)/dt - g
+        P_b   = sum w_c a_c,               L_b = sum w_c (x_c - x_d) ^ a_c
+        I_d   = sum w_c (|r|^2 I - r r),   r = x_c - x_d,  x_d = discrete
+                                           centre of mass
+        F_ext = m_b P_b/M_b - Fc_b         (m_b: the DEM's geometric mass)
+        T_ext = I_b (I_d^-1 L_b) - Tc_b    (I_b: the DEM's inertia, world)
+    \endverbatim
+    U0 is the field after the previous step's rigid correction. The DEM
+    adds m_b g, which cancels the -m_b g in F_ext exactly, so the block's
+    velocity changes by the mass-weighted mean change of the mixture
+    velocity over its cells (and its angular velocity by the discrete
+    angular-momentum change), plus what the contacts do. Fc_b, Tc_b are the
+    mean contact force and torque of the previous DEM advance, which the
+    flow step already applied as a body force (Sharma & Patankar, below), so
+    they are taken out of F_ext, T_ext and the DEM applies only the new
+    contact forces on top. Sums are reduced over processors.
+
+    Contact body force in the momentum equation (Sharma & Patankar 2005):
+    the last contact force of block b, as an acceleration
+    a_b = Fc_b/m_b and an angular acceleration dw_b = I_b^-1 Tc_b, is applied
+    to the mixture in the block's cells, face-based like interFoam's
+    gravity term so that a heavy block resting on the bed balances its
+    submerged weight exactly (no spurious currents):
+    \verbatim
+        fContact_f = -(a_f & C_f) snGrad(rhoSolid)
+                   + interpolate(sum_b rho_b phi_b dw_b ^ (x_c - x_b)) & n_f
+        a_f        = (rhoSolidA_P + rhoSolidA_N)/(rhoSolid_P + rhoSolid_N),
+        rhoSolidA  = sum_b rho_b phi_b a_b
+    \endverbatim
+    For a resting block, rho_b a_b = -(rho_b - rho_l) g and the first term
+    cancels the solver's -(g & C_f) snGrad(rho) face by face.
+
+    Rigid-body velocity (eq. 16) after the DEM step:
+    \verbatim
+        U_c = sum_b phi_b,c u_b(x_c) + (1 - alpha.solid_c) U_c
+    \endverbatim
+    (the solver then re-projects the face fluxes, see blockSettlingFoam).
+
+    Time-step limit from the blocks: a block (speed |v| + |omega| R) moves at
+    most maxBlockCourant times the smallest cell size it covers per step.
+
+    Checks: an element narrower than two cells across gives a warning naming
+    the block, element and resolution; narrower than one cell is a fatal
+    error. A mixture velocity above maxVelocity, or a non-finite block
+    state, stops the run with a FatalError naming what diverged.
+
+    Output: postProcessing/blockCoupling/<startTime>/blocks.dat (master):
+    time, block, x, v, omega, F_flow (= F_ext + Fc, the hydrodynamic force
+    without gravity), T_flow, discrete/geometric mass.
+
+Usage
+    constant/couplingProperties:
+    \verbatim
+    nSubSample        8;      // sub-samples per edge (2D: n^2 per triangle)
+    maxBlockCourant   0.1;    // block displacement per step / cell size
+    maxVelocity       1;      // [m/s] |U| above this: divergence
+    muSolid           0;      // [Pa s] solid viscosity of eq. (5)
+    contactBodyForce  true;   // Sharma & Patankar contact body force
+    nReport           5;      // blocks reported in the log each step
+    \endverbatim
+
+    \table
+        Property         | Description                          | Required | Default
+        nSubSample       | sub-samples per triangle/tet edge    | no  | 8 (2D), 4 (3D)
+        maxBlockCourant  | block motion per step / cell size    | no  | 0.1
+        maxVelocity      | divergence bound on mag(U) [m/s]     | yes |
+        muSolid          | solid viscosity [Pa s]               | no  | 0
+        contactBodyForce | apply last contact force in the flow | no  | true
+        nReport          | blocks listed in the log per step    | no  | 5
+    \endtable
+
+SourceFiles
+    blockCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef blockCoupling_H
+#define blockCoupling_H
+
+#include "blockSystem.H"
+#include "solidFraction.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "uniformDimensionedFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class blockCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class blockCoupling
+{
+    // Private data
+
+        const fvMesh& mesh_;
+
+        blockSystem& blocks_;
+
+        //- constant/couplingProperties
+        IOdictionary dict_;
+
+        //- Covered fractions
+        solidFraction fraction_;
+
+        scalar maxBlockCourant_;
+
+        scalar maxVelocity_;
+
+        dimensionedScalar muSolid_;
+
+        bool contactBodyForce_;
+
+        label nReport_;
+
+
+        // Per block, this processor's part
+
+            List<labelList> cells_;
+            List<scalarField> phi_;
+            List<pointField> centroids_;
+
+
+        // Per block, reduced over processors
+
+            //- Discrete mass sum rho_b phi V
+            scalarField massDisc_;
+
+            //- Smallest cell size covered
+            scalarField hMin_;
+
+            //- Last hydrodynamic force and torque (without gravity)
+            vectorField Fflow_;
+            vectorField Tflow_;
+
+
+        //- Solid fraction (written)
+        volScalarField alpha_;
+
+        //- sum_b rho_b phi_b
+        volScalarField rhoSolid_;
+
+        //- sum_b rho_b phi_b a_b (contact acceleration)
+        volVectorField rhoSolidA_;
+
+        //- Rotational part of the contact body force
+        volVectorField fRot_;
+
+        //- Normal component of the contact body force on the faces
+        surfaceScalarField fContactf_;
+
+        //- Time series (master)
+        autoPtr<OFstream> outPtr_;
+
+
+    // Private Member Functions
+
+        //- Density of block b
+        scalar density(const label b) const;
+
+        //- Inertia tensor of block b in world axes
+        tensor inertiaWorld(const label b) const;
+
+        //- Solve I x = y; on 2D meshes about the empty axis only
+        vector solveInertia(const tensor& I, const vector& y) const;
+
+        //- Vector with its empty component removed (2D meshes)
+        vector inPlane(const vector& v) const;
+
+        //- Remove out-of-plane components (2D): forces in plane,
+        //  torques about the empty axis
+        void planar(vector& F, vector& T) const;
+
+        //- Element resolution checks (warning < 2 cells, error < 1 cell)
+        void checkResolution() const;
+
+        //- Open the time-series file
+        void openOutput();
+
+
+public:
+
+    //- Runtime type information
+    ClassName("blockCoupling");
+
+
+    // Constructors
+
+        //- Construct from the mesh and the DEM system; computes the solid
+        //  fraction of the initial block positions
+        blockCoupling(const fvMesh& mesh, blockSystem& blocks);
+
+
+    // Member Functions
+
+        // Access
+
+            const blockSystem& blocks() const
+            {
+                return blocks_;
+            }
+
+            const dictionary& dict() const
+            {
+                return dict_;
+            }
+
+            //- Solid fraction alpha.solid
+            const volScalarField& alpha() const
+            {
+                return alpha_;
+            }
+
+            //- sum_b rho_b phi_b
+            const volScalarField& rhoSolid() const
+            {
+                return rhoSolid_;
+            }
+
+            //- Solid viscosity of eq. (5)
+            const dimensionedScalar& muSolid() const
+            {
+                return muSolid_;
+            }
+
+            //- Contact body force, normal component on faces [N/m^3]
+            const surfaceScalarField& contactForce() const
+            {
+                return fContactf_;
+            }
+
+            //- Divergence bound on mag(U)
+            scalar maxVelocity() const
+            {
+                return maxVelocity_;
+            }
+
+            //- Cells of block b on this processor
+            const labelList& cells(const label b) const
+            {
+                return cells_[b];
+            }
+
+            //- Covered fractions of block b's cells
+            const scalarField& phi(const label b) const
+            {
+                return phi_[b];
+            }
+
+            //- Discrete mass of block b
+            scalar discreteMass(const label b) const
+            {
+                return massDisc_[b];
+            }
+
+            //- Last hydrodynamic force on block b (without gravity)
+            const vector& flowForce(const label b) const
+            {
+                return Fflow_[b];
+            }
+
+            //- Last hydrodynamic torque on block b
+            const vector& flowTorque(const label b) const
+            {
+                return Tflow_[b];
+            }
+
+
+        // Steps
+
+            //- Covered cells, alpha.solid, rhoSolid from the blocks' current
+            //  positions (step 4)
+            void update();
+
+            //- Contact body force from the blocks' last contact forces
+            //  (step 1, before the flow)
+            void updateContactForce();
+
+            //- Hydrodynamic forces from the flow step, set as the blocks'
+            //  external forces (step 2). U0: field before the flow step
+            void setFlowForces
+            (
+                const volVectorField& U,
+                const volVectorField& U0,
+                const uniformDimensionedVectorField& g
+            );
+
+            //- Rigid-body velocity in covered cells (step 5)
+            void correctVelocity(volVectorField& U) const;
+
+            //- Largest time step the block motion allows
+            scalar maxDeltaT() const;
+
+            //- FatalError if U or a block diverged
+            void checkDivergence(const volVectorField& U) const;
+
+            //- Per-step log lines and time series
+            void report();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

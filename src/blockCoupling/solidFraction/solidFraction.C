@@ -1,0 +1,358 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling project: src/blockCoupling
+\*---------------------------------------------------------------------------*/
+
+#include "solidFraction.H"
+#include "treeBoundBox.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+bool Foam::solidFraction::inside
+(
+    const point& p,
+    const UList<point>& centres,
+    const UList<scalar>& radii,
+    const labelUList& ids
+) const
+{
+    for (const label i : ids)
+    {
+        if (magSqr(inPlane(p - centres[i])) < sqr(radii[i]))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+Foam::label Foam::solidFraction::emptyFace(const label celli) const
+{
+    const cell& c = mesh_.cells()[celli];
+    const vectorField& Sf = mesh_.faceAreas();
+
+    for (const label facei : c)
+    {
+        const vector& S = Sf[facei];
+        if (mag(S[emptyDir_]) > 0.99*mag(S))
+        {
+            return facei;
+        }
+    }
+    return -1;
+}
+
+
+Foam::scalar Foam::solidFraction::sample
+(
+    const label celli,
+    const UList<point>& centres,
+    const UList<scalar>& radii,
+    const labelUList& ids,
+    point& centroid
+) const
+{
+    const pointField& pts = mesh_.points();
+    const scalar n = nSub_;
+
+    scalar wTotal = 0;
+    scalar wIn = 0;
+    vector moment(Zero);
+
+    const label facei = twoD_ ? emptyFace(celli) : -1;
+
+    if (facei >= 0)
+    {
+        // 2D: regular subdivision of the fan triangles of the in-plane face
+        const face& f = mesh_.faces()[facei];
+        const point& fc = mesh_.faceCentres()[facei];
+
+        forAll(f, pi)
+        {
+            const point& a = fc;
+            const vector e1 = pts[f[pi]] - a;
+            const vector e2 = pts[f.nextLabel(pi)] - a;
+            const scalar w = 0.5*mag(e1 ^ e2)/sqr(n);
+
+            for (label i = 0; i < nSub_; ++i)
+            {
+                for (label j = 0; j < nSub_ - i; ++j)
+                {
+                    // Upward sub-triangle
+                    {
+                        const point p =
+                            a + ((i + 1.0/3.0)/n)*e1 + ((j + 1.0/3.0)/n)*e2;
+                        wTotal += w;
+                        if (inside(p, centres, radii, ids))
+                        {
+                            wIn += w;
+                            moment += w*p;
+                        }
+                    }
+                    // Downward sub-triangle
+                    if (i + j < nSub_ - 1)
+                    {
+                        const point p =
+                            a + ((i + 2.0/3.0)/n)*e1 + ((j + 2.0/3.0)/n)*e2;
+                        wTotal += w;
+                        if (inside(p, centres, radii, ids))
+                        {
+                            wIn += w;
+                            moment += w*p;
+                        }
+                    }
+                }
+            }
+        }
+
+        if (wIn > 0)
+        {
+            centroid = moment/wIn;
+            // Mid-plane of the cell in the empty direction
+            centroid[emptyDir_] = mesh_.cellCentres()[celli][emptyDir_];
+        }
+    }
+    else
+    {
+        // 3D: tetrahedra (cell centre, face centre, edge), Duffy midpoint rule
+        const cell& c = mesh_.cells()[celli];
+        const point& cc = mesh_.cellCentres()[celli];
+
+        scalarField wq(nSub_*nSub_*nSub_);
+        {
+            scalar sumW = 0;
+            label q = 0;
+            for (label i = 0; i < nSub_; ++i)
+            {
+                const scalar u = (i + 0.5)/n;
+                for (label j = 0; j < nSub_; ++j)
+                {
+                    const scalar v = (j + 0.5)/n;
+                    for (label k = 0; k < nSub_; ++k)
+                    {
+                        wq[q] = sqr(u)*v;
+                        sumW += wq[q];
+                        ++q;
+                    }
+                }
+            }
+            wq /= sumW;
+        }
+
+        for (const label fI : c)
+        {
+            const face& f = mesh_.faces()[fI];
+            const point& fc = mesh_.faceCentres()[fI];
+
+            forAll(f, pi)
+            {
+                const point& a = cc;
+                const point& b = fc;
+                const point& p2 = pts[f[pi]];
+                const point& p3 = pts[f.nextLabel(pi)];
+
+                const scalar V = mag(((b - a) ^ (p2 - a)) & (p3 - a))/6.0;
+                if (V < VSMALL)
+                {
+                    continue;
+                }
+
+                label q = 0;
+                for (label i = 0; i < nSub_; ++i)
+                {
+                    const scalar u = (i + 0.5)/n;
+                    for (label j = 0; j < nSub_; ++j)
+                    {
+                        const scalar v = (j + 0.5)/n;
+                        for (label k = 0; k < nSub_; ++k)
+                        {
+                            const scalar w = (k + 0.5)/n;
+                            const point p =
+                                a + u*(b - a) + u*v*(p2 - b)
+                              + u*v*w*(p3 - p2);
+                            const scalar wt = V*wq[q];
+                            ++q;
+
+                            wTotal += wt;
+                            if (inside(p, centres, radii, ids))
+                            {
+                                wIn += wt;
+                                moment += wt*p;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+
+        if (wIn > 0)
+        {
+            centroid = moment/wIn;
+        }
+    }
+
+    if (wTotal <= 0)
+    {
+        return 0;
+    }
+
+    return min(max(wIn/wTotal, scalar(0)), scalar(1));
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::solidFraction::solidFraction(const fvMesh& mesh, const label nSubSample)
+:
+    mesh_(mesh),
+    nSub_(max(nSubSample, label(1))),
+    emptyDir_(0),
+    twoD_(mesh.nGeometricD() == 2)
+{
+    if (twoD_)
+    {
+        const Vector<label>& gD = mesh.geometricD();
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (gD[d] < 0)
+            {
+                emptyDir_ = d;
+            }
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::solidFraction::cellSize(const label celli) const
+{
+    if (twoD_)
+    {
+        const label facei = emptyFace(celli);
+        if (facei >= 0)
+        {
+            return sqrt(mag(mesh_.faceAreas()[facei]));
+        }
+    }
+    return cbrt(mesh_.V()[celli]);
+}
+
+
+void Foam::solidFraction::cover
+(
+    const UList<point>& centres,
+    const UList<scalar>& radii,
+    DynamicList<label>& cells,
+    DynamicList<scalar>& fraction,
+    DynamicList<point>& centroids
+) const
+{
+    cells.clear();
+    fraction.clear();
+    centroids.clear();
+
+    if (centres.empty())
+    {
+        return;
+    }
+
+    const boundBox& meshBb = mesh_.bounds();
+
+    // Bounding box of the union
+    boundBox bb;
+    forAll(centres, i)
+    {
+        const vector r(radii[i], radii[i], radii[i]);
+        bb.add(centres[i] - r);
+        bb.add(centres[i] + r);
+    }
+    if (twoD_)
+    {
+        bb.min()[emptyDir_] = meshBb.min()[emptyDir_] - 1;
+        bb.max()[emptyDir_] = meshBb.max()[emptyDir_] + 1;
+    }
+    if (!bb.overlaps(meshBb))
+    {
+        return;
+    }
+
+    const labelList candidates(mesh_.cellTree().findBox(treeBoundBox(bb)));
+
+    const pointField& pts = mesh_.points();
+    const labelListList& cellPoints = mesh_.cellPoints();
+    const pointField& C = mesh_.cellCentres();
+
+    DynamicList<label> ids(centres.size());
+
+    for (const label celli : candidates)
+    {
+        const labelList& cp = cellPoints[celli];
+
+        // Cell bounding box
+        boundBox cbb(pts, cp, false);
+
+        // Elements whose ball overlaps the cell's box; full cover test
+        ids.clear();
+        bool full = false;
+        forAll(centres, i)
+        {
+            const point& x = centres[i];
+            const scalar r2 = sqr(radii[i]);
+
+            // Distance from x to the box (in plane)
+            vector d(Zero);
+            for (direction k = 0; k < vector::nComponents; ++k)
+            {
+                if (x[k] < cbb.min()[k]) d[k] = cbb.min()[k] - x[k];
+                else if (x[k] > cbb.max()[k]) d[k] = x[k] - cbb.max()[k];
+            }
+            if (magSqr(inPlane(d)) >= r2)
+            {
+                continue;
+            }
+            ids.append(i);
+
+            if (!full)
+            {
+                bool all = true;
+                for (const label pi : cp)
+                {
+                    if (magSqr(inPlane(pts[pi] - x)) > r2)
+                    {
+                        all = false;
+                        break;
+                    }
+                }
+                full = all;
+            }
+        }
+
+        if (ids.empty())
+        {
+            continue;
+        }
+
+        if (full)
+        {
+            cells.append(celli);
+            fraction.append(1);
+            centroids.append(C[celli]);
+            continue;
+        }
+
+        point centroid(C[celli]);
+        const scalar f = sample(celli, centres, radii, ids, centroid);
+        if (f > 0)
+        {
+            cells.append(celli);
+            fraction.append(f);
+            centroids.append(centroid);
+        }
+    }
+}
+
+
+// ************************************************************************* //

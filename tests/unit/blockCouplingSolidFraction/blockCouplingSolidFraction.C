@@ -1,0 +1,279 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling project: tests/unit/blockCouplingSolidFraction
+
+Description
+    Unit tests of Foam::solidFraction (src/blockCoupling): the covered
+    fraction of the cells by a union of discs (2D mesh) or spheres (3D mesh)
+    against exact areas/volumes, first moments (centroid), bounds, the union
+    (overlaps counted once), graded (non-uniform) meshes, and that only
+    cells near the elements are returned.
+
+    Each test meshes a small case with blockMesh in a temporary folder.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+
+#include "fvCFD.H"
+#include "solidFraction.H"
+
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+
+namespace
+{
+
+using namespace Foam;
+
+//- A blockMesh case in /tmp: unit square (or cube) [0,L]^2 x [0,dz]
+struct meshCase
+{
+    std::string dir;
+    std::unique_ptr<Time> runTime;
+    std::unique_ptr<fvMesh> mesh;
+
+    meshCase
+    (
+        const std::string& name,
+        int nx, int ny, int nz,
+        double L, double dz,
+        const std::string& grading = "(1 1 1)",
+        bool threeD = false
+    )
+    {
+        char tmpl[] = "/tmp/solidFractionXXXXXX";
+        dir = std::string(mkdtemp(tmpl)) + "/" + name;
+        std::system(("mkdir -p " + dir + "/system " + dir + "/constant").c_str());
+
+        const char* hdr =
+            "FoamFile { version 2.0; format ascii; class dictionary; object ";
+        {
+            std::ofstream f(dir + "/system/controlDict");
+            f << hdr << "controlDict; }\n"
+              << "application none; startFrom startTime; startTime 0;"
+              << " stopAt endTime; endTime 1; deltaT 1; writeControl timeStep;"
+              << " writeInterval 1;\n";
+        }
+        {
+            std::ofstream f(dir + "/system/fvSchemes");
+            f << hdr << "fvSchemes; }\n"
+              << "ddtSchemes{} gradSchemes{} divSchemes{} laplacianSchemes{}"
+              << " interpolationSchemes{} snGradSchemes{}\n";
+        }
+        {
+            std::ofstream f(dir + "/system/fvSolution");
+            f << hdr << "fvSolution; }\n";
+        }
+        {
+            const double z = threeD ? L : dz;
+            std::ofstream f(dir + "/system/blockMeshDict");
+            f << hdr << "blockMeshDict; }\n"
+              << "vertices ((0 0 0) (" << L << " 0 0) (" << L << " " << L
+              << " 0) (0 " << L << " 0) (0 0 " << z << ") (" << L << " 0 "
+              << z << ") (" << L << " " << L << " " << z << ") (0 " << L
+              << " " << z << "));\n"
+              << "blocks (hex (0 1 2 3 4 5 6 7) (" << nx << " " << ny << " "
+              << nz << ") simpleGrading " << grading << ");\n"
+              << "boundary ( walls { type wall; faces ((0 4 7 3) (1 2 6 5)"
+              << " (0 1 5 4) (3 7 6 2)"
+              << (threeD ? " (0 3 2 1) (4 5 6 7)) ; }" : "); }")
+              << (threeD ? "" : " frontAndBack { type empty; faces ((0 3 2 1)"
+                  " (4 5 6 7)); }")
+              << ");\n";
+        }
+        const int rc = std::system
+        (
+            ("blockMesh -case " + dir + " > " + dir + "/log.blockMesh 2>&1")
+           .c_str()
+        );
+        EXPECT_EQ(rc, 0) << "blockMesh failed in " << dir;
+
+        const fileName root(fileName(dir).path());
+        const fileName caseName(fileName(dir).name());
+        runTime.reset(new Time(Time::controlDictName, root, caseName));
+        mesh.reset
+        (
+            new fvMesh
+            (
+                IOobject
+                (
+                    fvMesh::defaultRegion,
+                    runTime->timeName(),
+                    *runTime,
+                    IOobject::MUST_READ
+                )
+            )
+        );
+    }
+
+    ~meshCase()
+    {
+        mesh.reset();
+        runTime.reset();
+        std::system(("rm -rf " + fileName(dir).path()).c_str());
+    }
+};
+
+
+struct coverage
+{
+    DynamicList<label> cells;
+    DynamicList<scalar> frac;
+    DynamicList<point> cents;
+
+    scalar measure(const fvMesh& mesh, scalar depth) const
+    {
+        scalar s = 0;
+        forAll(cells, i)
+        {
+            s += frac[i]*mesh.V()[cells[i]]/depth;
+        }
+        return s;
+    }
+
+    vector moment(const fvMesh& mesh, scalar depth) const
+    {
+        vector s(Zero);
+        forAll(cells, i)
+        {
+            s += frac[i]*mesh.V()[cells[i]]/depth*cents[i];
+        }
+        return s;
+    }
+};
+
+} // namespace
+
+
+TEST(solidFraction, discAreaAndCentroidOnUniformMesh)
+{
+    const double L = 1, dz = 0.05;
+    meshCase mc("uniform", 40, 40, 1, L, dz);
+    solidFraction sf(*mc.mesh, 8);
+    ASSERT_TRUE(sf.twoD());
+
+    // Radius 0.1 = 4 cells; centre off the grid lines
+    const pointField c(1, point(0.4137, 0.5291, 0.5*dz));
+    const scalarField r(1, 0.1);
+    coverage cv;
+    sf.cover(c, r, cv.cells, cv.frac, cv.cents);
+
+    const scalar A = cv.measure(*mc.mesh, dz);
+    const scalar Aexact = constant::mathematical::pi*sqr(r[0]);
+    EXPECT_NEAR(A/Aexact, 1, 2e-3);
+
+    const vector xc = cv.moment(*mc.mesh, dz)/A;
+    EXPECT_NEAR(xc.x(), c[0].x(), 1e-4);
+    EXPECT_NEAR(xc.y(), c[0].y(), 1e-4);
+    EXPECT_NEAR(xc.z(), 0.5*dz, 1e-12);
+
+    for (const scalar f : cv.frac)
+    {
+        EXPECT_GT(f, 0);
+        EXPECT_LE(f, 1);
+    }
+
+    // Only cells near the disc: at most the cells of its bounding square
+    // (plus one ring), not the mesh
+    EXPECT_LE(cv.cells.size(), 10*10);
+    EXPECT_GE(cv.cells.size(), label(Aexact/sqr(L/40)));
+}
+
+
+TEST(solidFraction, errorDecreasesWithSubSampling)
+{
+    const double dz = 0.05;
+    meshCase mc("subSample", 20, 20, 1, 1, dz);
+    const pointField c(1, point(0.5031, 0.4877, 0.5*dz));
+    const scalarField r(1, 0.2);
+    const scalar Aexact = constant::mathematical::pi*sqr(r[0]);
+
+    scalar err1 = 0, err8 = 0;
+    for (const label n : {1, 8})
+    {
+        solidFraction sf(*mc.mesh, n);
+        coverage cv;
+        sf.cover(c, r, cv.cells, cv.frac, cv.cents);
+        const scalar e = mag(cv.measure(*mc.mesh, dz)/Aexact - 1);
+        (n == 1 ? err1 : err8) = e;
+    }
+    EXPECT_LT(err8, 2e-3);
+    EXPECT_LT(err8, err1 + 1e-12);
+}
+
+
+TEST(solidFraction, unionOfOverlappingDiscsCountedOnce)
+{
+    const double dz = 0.02;
+    meshCase mc("union", 50, 50, 1, 1, dz);
+    solidFraction sf(*mc.mesh, 8);
+
+    // Two discs of radius R at distance s: union = 2 pi R^2 - lens
+    const scalar R = 0.1, s = 0.1;
+    const pointField c({point(0.43, 0.51, 0.01), point(0.43 + s, 0.51, 0.01)});
+    const scalarField r(2, R);
+    coverage cv;
+    sf.cover(c, r, cv.cells, cv.frac, cv.cents);
+
+    const scalar lens =
+        2*sqr(R)*Foam::acos(s/(2*R)) - 0.5*s*Foam::sqrt(4*sqr(R) - sqr(s));
+    const scalar Aexact = 2*constant::mathematical::pi*sqr(R) - lens;
+    EXPECT_NEAR(cv.measure(*mc.mesh, dz)/Aexact, 1, 2e-3);
+
+    for (const scalar f : cv.frac)
+    {
+        EXPECT_LE(f, 1);
+    }
+}
+
+
+TEST(solidFraction, gradedMesh)
+{
+    const double dz = 0.03;
+    meshCase mc("graded", 30, 25, 1, 1, dz, "(4 0.3 1)");
+    solidFraction sf(*mc.mesh, 8);
+
+    const pointField c(1, point(0.6, 0.35, 0.5*dz));
+    const scalarField r(1, 0.15);
+    coverage cv;
+    sf.cover(c, r, cv.cells, cv.frac, cv.cents);
+
+    const scalar A = cv.measure(*mc.mesh, dz);
+    EXPECT_NEAR(A/(constant::mathematical::pi*sqr(r[0])), 1, 2e-3);
+    const vector xc = cv.moment(*mc.mesh, dz)/A;
+    EXPECT_NEAR(xc.x(), 0.6, 2e-4);
+    EXPECT_NEAR(xc.y(), 0.35, 2e-4);
+}
+
+
+TEST(solidFraction, sphereVolume3D)
+{
+    meshCase mc("sphere", 16, 16, 16, 1, 1, "(1 1 1)", true);
+    solidFraction sf(*mc.mesh, 4);
+    ASSERT_FALSE(sf.twoD());
+
+    const pointField c(1, point(0.48, 0.52, 0.505));
+    const scalarField r(1, 0.25);
+    coverage cv;
+    sf.cover(c, r, cv.cells, cv.frac, cv.cents);
+
+    const scalar V = cv.measure(*mc.mesh, 1);
+    const scalar Vexact = 4.0/3.0*constant::mathematical::pi*pow3(r[0]);
+    EXPECT_NEAR(V/Vexact, 1, 5e-3);
+    const vector xc = cv.moment(*mc.mesh, 1)/V;
+    EXPECT_NEAR(mag(xc - c[0]), 0, 1e-3);
+}
+
+
+TEST(solidFraction, elementOutsideMeshGivesNothing)
+{
+    const double dz = 0.05;
+    meshCase mc("outside", 10, 10, 1, 1, dz);
+    solidFraction sf(*mc.mesh, 4);
+    const pointField c(1, point(3, 3, 0.5*dz));
+    const scalarField r(1, 0.2);
+    coverage cv;
+    sf.cover(c, r, cv.cells, cv.frac, cv.cents);
+    EXPECT_EQ(cv.cells.size(), 0);
+}
