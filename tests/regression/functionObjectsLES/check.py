@@ -118,6 +118,32 @@ def main(case):
         check('t=%s distribution vs independent binning' % t,
               np.max(abs(row_at(dist, float(t))[1:] - f)), 0, 1e-12)
 
+    # The ready-made includes etc/caseDicts/lesStatistics, nearBedVelocity
+    _, rows, _ = table(case, 'PkSGS', 'PkSGSDistribution.dat')
+    check('lesStatistics PkSGS rows', len(rows), 10, 10)
+    if len(rows):
+        check('lesStatistics PkSGS max |row sum - 1|',
+              np.max(abs(rows[:, 1:].sum(axis=1) - 1)), 0, 1e-12)
+    _, rows, _ = table(case, 'strainRate', 'strainRateStatistics.dat')
+    check('lesStatistics strainRate rows', len(rows), 10, 10)
+    if len(rows) and len(stat):
+        check('lesStatistics strainRate = strainRate1',
+              np.max(abs(rows - stat)), 0, 0)
+    for t in times:
+        path = os.path.join(case, 'postProcessing', 'nearBed', t,
+                            'nearBed_U.xy')
+        if not os.path.isfile(path):
+            check('nearBed sample file at t=' + t, 0, 1, 1)
+            continue
+        line = np.loadtxt(path)
+        U = read_internal_field(os.path.join(case, t, 'U'), N)
+        row1 = U[NX:2 * NX]                     # cells of row j = 1
+        check('nearBed t=%s points' % t, len(line), NX, NX)
+        check('nearBed t=%s max|x - cell centre|' % t,
+              np.max(abs(line[:, 0] - (np.arange(NX) + 0.5) * DX)), 0, 1e-12)
+        check('nearBed t=%s max|U - cell U| (cell interpolation)' % t,
+              np.max(abs(line[:, 3:5] - row1[:, :2])), 0, 1e-12)
+
     # Post-processing pass with a solid fraction and a cellZone
     t = times[-1]
     phi = read_internal_field(os.path.join(case, t, 'alpha.solid'), N)

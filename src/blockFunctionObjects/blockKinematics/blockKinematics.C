@@ -1,0 +1,252 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling project: library blockFunctionObjects
+\*---------------------------------------------------------------------------*/
+
+#include "blockKinematics.H"
+#include "addToRunTimeSelectionTable.H"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(blockKinematics, 0);
+    addToRunTimeSelectionTable(functionObject, blockKinematics, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::functionObjects::blockKinematics::unwrap
+(
+    const scalar angle,
+    const scalar previous
+)
+{
+    if (std::isnan(previous))
+    {
+        return angle;
+    }
+    return angle + 360*std::round((previous - angle)/360);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::blockKinematics::writeFileHeader
+(
+    Ostream& os,
+    const label nDim
+)
+{
+    writeHeader(os, "Block kinematics and forces (blockSystem)");
+    writeHeader
+    (
+        os,
+        "x centre of mass [m]; angle about z [deg] (unwrapped) or q body->world;"
+        " v [m/s]; w = omega [1/s]; Fh = fExt (hydrodynamic) [N];"
+        " Fc = fContact (mean of the last DEM advance) [N]"
+    );
+    writeHeader
+    (
+        os,
+        "Star: t* = t/T, x* = x/L, v* = v/U, w* = w T, F* = F/W"
+    );
+    writeHeaderValue(os, "nDim", nDim);
+    scales_.writeHeader(*this, os);
+
+    writeCommented(os, "Time");
+    wordList cols({"block", "x", "y", "z"});
+    if (nDim == 2)
+    {
+        cols.append("angle");
+    }
+    else
+    {
+        cols.append(wordList({"qw", "qx", "qy", "qz"}));
+    }
+    cols.append
+    (
+        wordList
+        ({
+            "vx", "vy", "vz", "wx", "wy", "wz",
+            "Fhx", "Fhy", "Fhz", "Fcx", "Fcy", "Fcz",
+            "tStar", "xStar", "yStar", "zStar", "vxStar", "vyStar", "vzStar"
+        })
+    );
+    if (nDim == 2)
+    {
+        cols.append("wzStar");
+    }
+    else
+    {
+        cols.append(wordList({"wxStar", "wyStar", "wzStar"}));
+    }
+    cols.append
+    (
+        wordList
+        ({"FhxStar", "FhyStar", "FhzStar", "FcxStar", "FcyStar", "FczStar"})
+    );
+    for (const word& c : cols)
+    {
+        writeTabbed(os, c);
+    }
+    os  << endl;
+
+    writtenHeader_ = true;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::blockKinematics::blockKinematics
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, typeName, dict),
+    dict_(dict),
+    scales_(),
+    selected_(),
+    lastAngle_(),
+    scalesSet_(false)
+{
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::blockKinematics::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    writeFile::read(dict);
+    dict_ = dict;
+    scales_.read(dict);
+    selected_ = dict.getOrDefault<labelList>("blocks", labelList());
+    scalesSet_ = false;
+    return true;
+}
+
+
+bool Foam::functionObjects::blockKinematics::execute()
+{
+    return true;
+}
+
+
+bool Foam::functionObjects::blockKinematics::write()
+{
+    const blockSystem& bs = blockScales::lookupBlocks(mesh_, name(), dict_);
+    const clumpDEM::world& w = bs.world();
+    const label nDim = bs.nDim();
+
+    if (!scalesSet_)
+    {
+        scales_.update(mesh_, bs, dict_);
+        for (const label b : selected_)
+        {
+            if (b < 0 || b >= w.nBlocks())
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "Entry blocks: block " << b << " does not exist ("
+                    << w.nBlocks() << " blocks)" << exit(FatalIOError);
+            }
+        }
+        scalesSet_ = true;
+    }
+    if (lastAngle_.size() != w.nBlocks())
+    {
+        lastAngle_.setSize(w.nBlocks(), std::nan(""));
+    }
+
+    const labelList list
+    (
+        selected_.empty() ? identity(w.nBlocks()) : selected_
+    );
+
+    if (!writeToFile())
+    {
+        return true;
+    }
+    if (!writtenHeader_)
+    {
+        writeFileHeader(file(), nDim);
+    }
+
+    const scalar t = mesh_.time().timeOutputValue();
+    const scalar L = scales_.L();
+    const scalar U = scales_.U();
+    const scalar T = scales_.T();
+    const scalar W = scales_.W();
+
+    OFstream& os = file();
+    auto col = [&os, this](const scalar x)
+    {
+        os  << tab << setw(charWidth()) << x;
+    };
+    auto col3 = [&col](const clumpDEM::vector& v, const scalar s)
+    {
+        col(v.x()*s); col(v.y()*s); col(v.z()*s);
+    };
+
+    for (const label b : list)
+    {
+        const clumpDEM::world::block& blk = w.blockAt(b);
+
+        writeCurrentTime(os);
+        os  << tab << setw(charWidth()) << b;
+        col3(blk.x, 1);
+        if (nDim == 2)
+        {
+            const clumpDEM::quaternion& q = blk.q;
+            const scalar a =
+                std::remainder
+                (
+                    radToDeg(2*std::atan2(scalar(q.z()), scalar(q.w()))),
+                    360.0
+                );
+            lastAngle_[b] = unwrap(a, lastAngle_[b]);
+            col(lastAngle_[b]);
+        }
+        else
+        {
+            col(blk.q.w()); col(blk.q.x()); col(blk.q.y()); col(blk.q.z());
+        }
+        col3(blk.v, 1);
+        col3(blk.omega, 1);
+        col3(blk.fExt, 1);
+        col3(blk.fContact, 1);
+
+        col(t/T);
+        col3(blk.x, 1/L);
+        col3(blk.v, 1/U);
+        if (nDim == 2)
+        {
+            col(blk.omega.z()*T);
+        }
+        else
+        {
+            col3(blk.omega, T);
+        }
+        col3(blk.fExt, 1/W);
+        col3(blk.fContact, 1/W);
+        os  << nl;
+    }
+    os.flush();
+
+    Log << type() << " " << name() << " write: " << list.size()
+        << " blocks" << endl;
+
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,182 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling project: library blockFunctionObjects
+-------------------------------------------------------------------------------
+Class
+    Foam::functionObjects::depositProfile
+
+Group
+    grpBlockFunctionObjects
+
+Description
+    The mound that the blocks at rest form on the bed: deposit height along
+    the bed, footprint width, peak height and side slopes (an estimate of the
+    angle of repose).  Reads the "blockSystem" object.
+
+    At rest: a block whose fastest point moves slower than restSpeed,
+        |v| + |omega| R_b < restSpeed,  R_b = max(|offset| + radius) of its
+    elements.
+
+    Geometry (depositGeometry.H): every element of a block at rest is a
+    circle (a disc in 2D; a sphere in 3D seen from the side, i.e. projected
+    on the vertical plane through the profile direction) with
+        s = (c - bedPoint) . d   (along the bed; d = direction made
+                                  normal to up),
+        h = (c - bedPoint) . up  (height of its centre above the bed),
+        r = its radius.
+    The deposit height H(s) is the upper envelope of the circles, sampled
+    every resolution; the footprint is the connected part of the covered bed
+    (gaps < gap bridged) that holds the highest element (stray blocks
+    elsewhere do not count); peak = max H; the flank angles are
+    atan(|slope|) of least-squares lines through the envelope samples of
+    each side with heights in fitRange x peak (default 0.2 .. 0.8); the
+    angle of repose estimate is their mean.  A flank without 2 samples in
+    range gives -1.
+
+    Output in postProcessing/<name>/<startTime>/depositProfile.dat, one row
+    per write:
+        Time nBlocks nAtRest nInMound peakHeight peakPosition footprintLeft
+        footprintRight width leftAngle rightAngle reposeAngle
+    (lengths in m, angles in degrees) with the scales (blockScales, when
+    rhoLiquid is given) in the header, and at each write time the envelope
+    in postProcessing/<name>/<time>/profile.dat: s H sStar HStar (Star: /L).
+
+Usage
+    Example of function object specification (system/controlDict):
+    \verbatim
+    mound
+    {
+        type            depositProfile;
+        libs            ("libblockFunctionObjects.so");
+        writeControl    writeTime;
+        restSpeed       0.005;          // [m/s]
+        bedPoint        (0 0 0);
+        up              (0 1 0);        // default: -g/|g|
+        direction       (1 0 0);
+        resolution      0.001;          // [m]
+        rhoLiquid       1000;           // for L in the header (optional)
+    }
+    \endverbatim
+
+    Where the entries comprise:
+    \table
+        Property   | Description                             | Required | Default
+        type       | type name: depositProfile               | yes      |
+        libs       | libblockFunctionObjects.so              | yes      |
+        restSpeed  | speed below which a block is at rest [m/s] | yes   |
+        bedPoint   | a point on the bed                      | no       | (0 0 0)
+        up         | bed normal, upwards                     | no       | -g/abs(g)
+        direction  | profile direction along the bed         | no       | (1 0 0)
+        resolution | envelope sample spacing [m]             | no       | min radius/4
+        gap        | footprint gaps bridged [m]              | no       | resolution
+        fitRange   | heights of the flank fit / peak         | no       | (0.2 0.8)
+        rhoLiquid  | liquid density, to write L, U (blockScales) | no   |
+    \endtable
+    and the writeFile entries and the usual function object controls.
+
+See also
+    Foam::depositGeometry
+    Foam::functionObjects::blockKinematics
+    Foam::blockSystem
+
+SourceFiles
+    depositProfile.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_depositProfile_H
+#define functionObjects_depositProfile_H
+
+#include "fvMeshFunctionObject.H"
+#include "writeFile.H"
+#include "blockScales.H"
+#include "depositGeometry.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class depositProfile Declaration
+\*---------------------------------------------------------------------------*/
+
+class depositProfile
+:
+    public fvMeshFunctionObject,
+    public writeFile
+{
+    // Private data
+
+        //- Copy of the dictionary (for messages)
+        dictionary dict_;
+
+        scalar restSpeed_;
+        point bedPoint_;
+        bool upGiven_;
+        vector up_;
+        vector direction_;
+        scalar resolution_;     // <= 0: automatic
+        scalar gap_;            // < 0: = resolution
+        scalar fitLow_, fitHigh_;
+
+        //- Scales, when rhoLiquid is given
+        bool withScales_;
+        blockScales scales_;
+        bool scalesSet_;
+
+
+    // Private Member Functions
+
+        void writeFileHeader(Ostream& os);
+
+        //- No copy construct
+        depositProfile(const depositProfile&) = delete;
+
+        //- No copy assignment
+        void operator=(const depositProfile&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("depositProfile");
+
+
+    // Constructors
+
+        depositProfile
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~depositProfile() = default;
+
+
+    // Member Functions
+
+        virtual bool read(const dictionary& dict);
+
+        //- Nothing
+        virtual bool execute();
+
+        //- Measure the mound and write
+        virtual bool write();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
