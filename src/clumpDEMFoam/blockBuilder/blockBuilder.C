@@ -1,0 +1,700 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: OpenFOAM layer of the clumpDEM core
+\*---------------------------------------------------------------------------*/
+
+#include "blockBuilder.H"
+#include "clumpDEMFoamTools.H"
+#include "Random.H"
+#include "unitConversion.H"
+#include "FixedList.H"
+#include "Pstream.H"
+
+#include <sstream>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+std::string str(const clumpDEM::vector& v)
+{
+    std::ostringstream os;
+    os << '(' << v.x() << ' ' << v.y() << ' ' << v.z() << ')';
+    return os.str();
+}
+
+
+// Check a scalar entry against (lo, hi) bounds, before any work
+scalar positiveEntry(const dictionary& d, const word& key)
+{
+    const scalar v = d.get<scalar>(key);
+    if (!(v > 0))
+    {
+        FatalIOErrorInFunction(d)
+            << "entry " << key << " = " << v << " must be > 0" << nl
+            << "    in file " << d.name() << exit(FatalIOError);
+    }
+    return v;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::blockBuilder::blockBuilder
+(
+    const dictionary& dict,
+    label nDim,
+    scalar depth,
+    scalar zMid
+)
+:
+    dict_(dict),
+    nDim_(nDim),
+    depth_(depth),
+    zMid_(zMid),
+    overlapTol_
+    (
+        dict.subDict("dem").getOrDefault<scalar>
+        (
+            "overlapTolerance",
+            clumpDEM::settings().overlapTolerance
+        )
+    )
+{}
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+clumpDEM::settings Foam::blockBuilder::readSettings
+(
+    const dictionary& dict,
+    label nDim,
+    scalar depth,
+    const vector& g
+)
+{
+    const dictionary& d = dict.subDict("dem");
+
+    clumpDEM::settings s;
+    s.nDim = nDim;
+    s.depth = depth;
+    s.gravity = toDEM(g);
+    s.contactModel = d.get<word>("contactModel");
+    s.referenceVelocity = positiveEntry(d, "referenceVelocity");
+    s.youngsModulusScale = positiveEntry(d, "youngsModulusScale");
+    s.stepFraction = positiveEntry(d, "stepFraction");
+    s.fixedStep = d.getOrDefault<scalar>("fixedStep", 0);
+    s.overlapTolerance =
+        d.getOrDefault<scalar>("overlapTolerance", s.overlapTolerance);
+    s.warning = [](const std::string& msg)
+    {
+        WarningInFunction << "clumpDEM: " << msg.c_str() << endl;
+    };
+
+    if (s.contactModel != "linearSpringDashpot" && s.contactModel != "hertzMindlin")
+    {
+        FatalIOErrorInFunction(d)
+            << "unknown contactModel " << s.contactModel
+            << "; valid: linearSpringDashpot hertzMindlin" << nl
+            << "    in file " << d.name() << exit(FatalIOError);
+    }
+    if (s.youngsModulusScale > 1 || s.fixedStep < 0)
+    {
+        FatalIOErrorInFunction(d)
+            << "youngsModulusScale " << s.youngsModulusScale
+            << " must be in (0, 1], fixedStep " << s.fixedStep
+            << " must be >= 0" << nl
+            << "    in file " << d.name() << exit(FatalIOError);
+    }
+    return s;
+}
+
+
+std::vector<clumpDEM::wall> Foam::blockBuilder::readWalls() const
+{
+    std::vector<clumpDEM::wall> walls;
+    const dictionary* wallsDict = dict_.findDict("walls");
+    if (!wallsDict)
+    {
+        return walls;
+    }
+    for (const entry& e : *wallsDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(*wallsDict)
+                << "walls: entry " << e.keyword()
+                << " is not a dictionary { point (..); normal (..); }" << nl
+                << "    in file " << wallsDict->name() << exit(FatalIOError);
+        }
+        const dictionary& d = e.dict();
+        const vector p = d.get<vector>("point");
+        const vector n = d.get<vector>("normal");
+        if (mag(n) < VSMALL)
+        {
+            FatalIOErrorInFunction(d)
+                << "wall " << e.keyword() << ": normal is zero" << nl
+                << "    in file " << d.name() << exit(FatalIOError);
+        }
+        clumpDEM::wall wl;
+        wl.name = e.keyword();
+        wl.point = toDEM(p);
+        wl.normal = toDEM(n/mag(n));
+        wl.materialI =
+            d.found("material") ? lookupIndex(d, "material", materials_) : -1;
+        walls.push_back(wl);
+    }
+    return walls;
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::blockBuilder::addMaterials(clumpDEM::world& w)
+{
+    const dictionary& mats = dict_.subDict("materials");
+    for (const entry& e : mats)
+    {
+        const dictionary& d = mats.subDict(e.keyword());
+        clumpDEM::material m;
+        m.name = e.keyword();
+        m.density = d.get<scalar>("density");
+        m.youngsModulus = d.get<scalar>("youngsModulus");
+        m.poissonRatio = d.get<scalar>("poissonRatio");
+        m.friction = d.get<scalar>("friction");
+        m.restitution = d.get<scalar>("restitution");
+
+        materials_.insert
+        (
+            e.keyword(),
+            callDEM
+            (
+                d, "material " + m.name,
+                [&]{ return w.addMaterial(m); }
+            )
+        );
+    }
+    if (materials_.empty())
+    {
+        FatalIOErrorInFunction(mats)
+            << "no materials given" << nl
+            << "    in file " << mats.name() << exit(FatalIOError);
+    }
+}
+
+
+clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
+{
+    const std::string name = d.dictName();
+    const word type = d.get<word>("type");
+
+    if (type == "elements")
+    {
+        const List<FixedList<scalar, 4>> list =
+            d.get<List<FixedList<scalar, 4>>>("elements");
+
+        if (list.empty())
+        {
+            FatalIOErrorInFunction(d)
+                << "shape " << name << " has no elements" << nl
+                << "    in file " << d.name() << exit(FatalIOError);
+        }
+        std::vector<clumpDEM::element> elements;
+        for (const FixedList<scalar, 4>& e : list)
+        {
+            if (nDim_ == 2 && e[2] != 0)
+            {
+                FatalIOErrorInFunction(d)
+                    << "shape " << name << ": element (" << e[0] << ' '
+                    << e[1] << ' ' << e[2] << ' ' << e[3] << ") has z offset "
+                    << e[2] << " in a 2D case (must be 0)" << nl
+                    << "    in file " << d.name() << exit(FatalIOError);
+            }
+            elements.push_back
+            (
+                clumpDEM::element{clumpDEM::vector(e[0], e[1], e[2]), e[3]}
+            );
+        }
+        return callDEM
+        (
+            d, "shape " + name,
+            [&]{ return clumpDEM::shape(name, elements, nDim_, depth_); }
+        );
+    }
+
+    // Named shapes of the core; spacing <= 0 (default): 2 radius
+    const HashTable<word> kinds
+    {
+        {"plate", "plate"},
+        {"square", "square2x2"},
+        {"triangle", "triangle"},
+        {"cross", "cross"}
+    };
+    const auto kind = kinds.cfind(type);
+    if (kind.found())
+    {
+        const scalar r = d.get<scalar>("radius");
+        const scalar spacing = d.getOrDefault<scalar>("spacing", 0);
+        label n = 0;
+        if (type == "plate")
+        {
+            n = d.get<label>("nElements");
+            if (n < 1)
+            {
+                FatalIOErrorInFunction(d)
+                    << "shape " << name << ": nElements " << n
+                    << " must be >= 1 (a block with no elements)" << nl
+                    << "    in file " << d.name() << exit(FatalIOError);
+            }
+        }
+        return callDEM
+        (
+            d, "shape " + name,
+            [&]
+            {
+                return clumpDEM::shape::named
+                (
+                    *kind, r, spacing, n, name, nDim_, depth_
+                );
+            }
+        );
+    }
+
+    FatalIOErrorInFunction(d)
+        << "shape " << name << ": unknown type " << type
+        << "; valid: plate square triangle cross elements" << nl
+        << "    in file " << d.name() << exit(FatalIOError);
+
+    return clumpDEM::shape(name, {}, nDim_, depth_);
+}
+
+
+void Foam::blockBuilder::addShapes(clumpDEM::world& w)
+{
+    const dictionary& shapesDict = dict_.subDict("shapes");
+    for (const entry& e : shapesDict)
+    {
+        const dictionary& d = shapesDict.subDict(e.keyword());
+        shapeList_.push_back(readShape(d));
+        const clumpDEM::shape& s = shapeList_.back();
+        shapes_.insert
+        (
+            e.keyword(),
+            callDEM(d, "shape " + s.name(), [&]{ return w.addShape(s); })
+        );
+    }
+    if (shapes_.empty())
+    {
+        FatalIOErrorInFunction(shapesDict)
+            << "no shapes given" << nl
+            << "    in file " << shapesDict.name() << exit(FatalIOError);
+    }
+}
+
+
+Foam::label Foam::blockBuilder::lookupIndex
+(
+    const dictionary& d,
+    const word& key,
+    const HashTable<label>& table
+) const
+{
+    const word name = d.get<word>(key);
+    const auto iter = table.cfind(name);
+    if (!iter.found())
+    {
+        FatalIOErrorInFunction(d)
+            << "unknown " << key << " " << name << "; known: "
+            << table.sortedToc() << nl
+            << "    in file " << d.name() << exit(FatalIOError);
+    }
+    return *iter;
+}
+
+
+clumpDEM::quaternion Foam::blockBuilder::readOrientation
+(
+    const dictionary& d
+) const
+{
+    if (d.found("quaternion"))
+    {
+        const FixedList<scalar, 4> c = d.get<FixedList<scalar, 4>>("quaternion");
+        clumpDEM::quaternion q(c[0], c[1], c[2], c[3]);
+        if (q.norm() < VSMALL)
+        {
+            FatalIOErrorInFunction(d)
+                << "quaternion is zero" << nl
+                << "    in file " << d.name() << exit(FatalIOError);
+        }
+        q.normalize();
+        if (nDim_ == 2 && (mag(q.x()) > SMALL || mag(q.y()) > SMALL))
+        {
+            FatalIOErrorInFunction(d)
+                << "2D case: the quaternion must rotate about z only" << nl
+                << "    in file " << d.name() << exit(FatalIOError);
+        }
+        return q;
+    }
+
+    const scalar angle = degToRad(d.getOrDefault<scalar>("angle", 0));
+    const vector axis = d.getOrDefault<vector>("axis", vector(0, 0, 1));
+    if (mag(axis) < VSMALL)
+    {
+        FatalIOErrorInFunction(d)
+            << "axis is zero" << nl
+            << "    in file " << d.name() << exit(FatalIOError);
+    }
+    if (nDim_ == 2 && (mag(axis.x()) > SMALL || mag(axis.y()) > SMALL))
+    {
+        FatalIOErrorInFunction(d)
+            << "2D case: the rotation axis must be z, not " << axis << nl
+            << "    in file " << d.name() << exit(FatalIOError);
+    }
+    return clumpDEM::quaternion
+    (
+        Eigen::AngleAxisd(angle, toDEM(axis/mag(axis)))
+    );
+}
+
+
+std::string Foam::blockBuilder::placementError
+(
+    const clumpDEM::world& w,
+    const clumpDEM::shape& s,
+    const clumpDEM::vector& x,
+    const clumpDEM::quaternion& q,
+    const polyMesh* mesh,
+    const scalar tol
+) const
+{
+    const std::vector<clumpDEM::element>& els = s.elements();
+    std::vector<clumpDEM::vector> centres;
+    for (const clumpDEM::element& el : els)
+    {
+        centres.push_back(x + q*el.offset);
+    }
+
+    std::ostringstream msg;
+
+    for (size_t i = 0; i < els.size(); ++i)
+    {
+        // Inside the mesh
+        if (mesh)
+        {
+            label celli = mesh->findCell(toFoam(centres[i]));
+            reduce(celli, maxOp<label>());
+            if (celli < 0)
+            {
+                msg << "element " << i << " (centre " << str(centres[i])
+                    << ") lies outside the mesh";
+                return msg.str();
+            }
+        }
+
+        // Inside the walls
+        for (const clumpDEM::wall& wl : walls_)
+        {
+            const double dist = wl.normal.dot(centres[i] - wl.point);
+            if (dist < els[i].radius*(1 - tol - 1e-12))
+            {
+                msg << "element " << i << " (centre " << str(centres[i])
+                    << ", radius " << els[i].radius << ") is outside wall "
+                    << wl.name << " (point " << str(wl.point) << ", normal "
+                    << str(wl.normal) << "): distance " << dist
+                    << " < radius";
+                return msg.str();
+            }
+        }
+    }
+
+    // No overlap with the blocks already placed
+    for (int b = 0; b < w.nBlocks(); ++b)
+    {
+        const clumpDEM::shape& sb = w.shapeOf(b);
+        const clumpDEM::vector& xb = w.blockAt(b).x;
+        if ((xb - x).norm() >= s.boundingRadius() + sb.boundingRadius())
+        {
+            continue;
+        }
+        for (size_t i = 0; i < els.size(); ++i)
+        {
+            for (int e = 0; e < static_cast<int>(sb.elements().size()); ++e)
+            {
+                const clumpDEM::vector cb = w.elementCentre(b, e);
+                const double rb = sb.elements()[e].radius;
+                const double rSum = els[i].radius + rb;
+                const double dist = (cb - centres[i]).norm();
+                if (dist < rSum - (tol*min(els[i].radius, rb) + 1e-12*rSum))
+                {
+                    msg << "it overlaps " << blockNames_[b] << ": its element "
+                        << i << " (centre " << str(centres[i]) << ") and "
+                        << "element " << e << " of " << blockNames_[b]
+                        << " (centre " << str(cb) << ") are " << dist
+                        << " apart, less than the sum of radii " << rSum;
+                    return msg.str();
+                }
+            }
+        }
+    }
+
+    return std::string();
+}
+
+
+void Foam::blockBuilder::addBlocks
+(
+    clumpDEM::world& w,
+    const polyMesh* mesh
+)
+{
+    if (!dict_.found("blocks"))
+    {
+        return;
+    }
+    const List<dictionary> blocks(dict_.get<List<dictionary>>("blocks"));
+
+    // Read and check all entries first
+    struct item
+    {
+        label shapeI, materialI;
+        clumpDEM::vector x, v, omega;
+        clumpDEM::quaternion q;
+        bool fixed;
+    };
+    std::vector<item> items;
+    forAll(blocks, bi)
+    {
+        const dictionary& d = blocks[bi];
+        item it;
+        it.shapeI = lookupIndex(d, "shape", shapes_);
+        it.materialI = lookupIndex(d, "material", materials_);
+        it.x = toDEM(d.get<vector>("position"));
+        it.v = toDEM(d.getOrDefault<vector>("velocity", Zero));
+        it.omega = toDEM(d.getOrDefault<vector>("omega", Zero));
+        it.q = readOrientation(d);
+        it.fixed = d.getOrDefault<bool>("fixed", false);
+        if (nDim_ == 2)
+        {
+            it.x.z() = zMid_;
+            it.v.z() = 0;
+            it.omega.x() = 0;
+            it.omega.y() = 0;
+        }
+        items.push_back(it);
+    }
+
+    forAll(blocks, bi)
+    {
+        const item& it = items[bi];
+        const std::string name = "blocks[" + std::to_string(bi) + "]";
+        const std::string err =
+            placementError
+            (
+                w, shapeList_[it.shapeI], it.x, it.q, mesh, overlapTol_
+            );
+        if (!err.empty())
+        {
+            FatalIOErrorInFunction(dict_)
+                << name << " (shape " << blocks[bi].get<word>("shape")
+                << ", position " << str(it.x) << "): " << err.c_str() << nl
+                << "    in file " << dict_.name() << exit(FatalIOError);
+        }
+        const int b = callDEM
+        (
+            blocks[bi], name,
+            [&]
+            {
+                return w.addBlock
+                (
+                    it.shapeI, it.materialI, it.x, it.q, it.v, it.omega
+                );
+            }
+        );
+        w.blockAt(b).fixed = it.fixed;
+        blockNames_.push_back(name);
+    }
+}
+
+
+void Foam::blockBuilder::generate
+(
+    clumpDEM::world& w,
+    const polyMesh* mesh
+)
+{
+    const dictionary* gp = dict_.findDict("generate");
+    if (!gp)
+    {
+        return;
+    }
+    const dictionary& d = *gp;
+
+    const label shapeI = lookupIndex(d, "shape", shapes_);
+    const label materialI = lookupIndex(d, "material", materials_);
+    const label number = d.get<label>("number");
+    vector boxMin = d.get<vector>("boxMin");
+    vector boxMax = d.get<vector>("boxMax");
+    const label seed = d.getOrDefault<label>("seed", 1);
+    const label maxAttempts =
+        d.getOrDefault<label>("maxAttempts", 1000*max(number, label(1)));
+    const vector v = d.getOrDefault<vector>("velocity", Zero);
+
+    const word angleWord = d.getOrDefault<word>("angle", word::null);
+    const bool randomAngle = (angleWord == "random");
+    clumpDEM::quaternion q0 = clumpDEM::quaternion::Identity();
+    if (!randomAngle)
+    {
+        q0 = readOrientation(d);
+    }
+
+    if (nDim_ == 2)
+    {
+        boxMin.z() = zMid_;
+        boxMax.z() = zMid_;
+    }
+    if (number < 1 || maxAttempts < 1)
+    {
+        FatalIOErrorInFunction(d)
+            << "generate: number " << number << " and maxAttempts "
+            << maxAttempts << " must be >= 1" << nl
+            << "    in file " << d.name() << exit(FatalIOError);
+    }
+    for (direction c = 0; c < 3; ++c)
+    {
+        if (boxMin[c] > boxMax[c])
+        {
+            FatalIOErrorInFunction(d)
+                << "generate: boxMin " << boxMin << " is not below boxMax "
+                << boxMax << nl
+                << "    in file " << d.name() << exit(FatalIOError);
+        }
+    }
+
+    const clumpDEM::shape& s = shapeList_[shapeI];
+    Random rnd(seed);
+    label placed = 0;
+    label attempt = 0;
+    std::string lastError;
+    while (placed < number && attempt < maxAttempts)
+    {
+        ++attempt;
+        vector x;
+        for (direction c = 0; c < 3; ++c)
+        {
+            x[c] = boxMin[c] + rnd.sample01<scalar>()*(boxMax[c] - boxMin[c]);
+        }
+
+        clumpDEM::quaternion q = q0;
+        if (randomAngle && nDim_ == 2)
+        {
+            const scalar a = constant::mathematical::twoPi*rnd.sample01<scalar>();
+            q = clumpDEM::quaternion
+            (
+                Eigen::AngleAxisd(a, clumpDEM::vector::UnitZ())
+            );
+        }
+        else if (randomAngle)
+        {
+            // Uniform random rotation (Shoemake 1992)
+            const scalar u1 = rnd.sample01<scalar>();
+            const scalar u2 = constant::mathematical::twoPi*rnd.sample01<scalar>();
+            const scalar u3 = constant::mathematical::twoPi*rnd.sample01<scalar>();
+            q = clumpDEM::quaternion
+            (
+                sqrt(u1)*cos(u3),
+                sqrt(1 - u1)*sin(u2),
+                sqrt(1 - u1)*cos(u2),
+                sqrt(u1)*sin(u3)
+            );
+        }
+
+        lastError = placementError(w, s, toDEM(x), q, mesh, 0);
+        if (!lastError.empty())
+        {
+            continue;
+        }
+
+        const std::string name = "generate[" + std::to_string(placed) + "]";
+        const clumpDEM::vector zero(clumpDEM::vector::Zero());
+        clumpDEM::vector vel(toDEM(v));
+        if (nDim_ == 2)
+        {
+            vel.z() = 0;
+        }
+        callDEM
+        (
+            d, name,
+            [&]{ return w.addBlock(shapeI, materialI, toDEM(x), q, vel, zero); }
+        );
+        blockNames_.push_back(name);
+        ++placed;
+    }
+
+    if (placed < number)
+    {
+        FatalIOErrorInFunction(d)
+            << "generate: placed only " << placed << " of " << number
+            << " blocks without overlap in " << attempt << " attempts"
+            << " (maxAttempts " << maxAttempts << ") inside boxMin " << boxMin
+            << " boxMax " << boxMax << "; last rejection: "
+            << lastError.c_str() << nl
+            << "    in file " << d.name() << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::blockBuilder::build
+(
+    clumpDEM::world& w,
+    const std::vector<clumpDEM::wall>& meshWallList,
+    const polyMesh* mesh
+)
+{
+    addMaterials(w);
+    addShapes(w);
+
+    // Walls: the mesh's (optional material: meshWalls.material), then the
+    // listed planes
+    const dictionary& meshWallsDict = dict_.subOrEmptyDict("meshWalls");
+    const label meshWallMaterial =
+    (
+        meshWallsDict.found("material")
+      ? lookupIndex(meshWallsDict, "material", materials_)
+      : -1
+    );
+    walls_ = meshWallList;
+    for (clumpDEM::wall& wl : walls_)
+    {
+        wl.materialI = meshWallMaterial;
+    }
+    for (const clumpDEM::wall& wl : readWalls())
+    {
+        walls_.push_back(wl);
+    }
+    for (const clumpDEM::wall& wl : walls_)
+    {
+        callDEM(dict_, "wall " + wl.name, [&]{ w.addWall(wl); });
+    }
+
+    addBlocks(w, mesh);
+    generate(w, mesh);
+
+    if (w.nBlocks() == 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "no blocks: give a blocks list and/or a generate dictionary"
+            << nl << "    in file " << dict_.name() << exit(FatalIOError);
+    }
+
+    callDEM(dict_, "check of the initial blocks", [&]{ w.check(); });
+}
+
+
+// ************************************************************************* //

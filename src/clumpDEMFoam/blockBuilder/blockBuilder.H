@@ -1,0 +1,264 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: OpenFOAM layer of the clumpDEM core
+
+Class
+    Foam::blockBuilder
+
+Description
+    Reads the blockProperties dictionary into a clumpDEM::world: DEM
+    settings, materials, shapes, extra wall planes, the listed blocks and the
+    random generator.  Every entry is read and checked before any block is
+    placed; a bad or missing entry is a FatalIOError naming the file, the
+    entry and the block.  Errors of the core (clumpDEM::inputError, e.g. a
+    non-positive radius or density, a Poisson ratio outside (-1, 0.5), a
+    restitution outside (0, 1], a negative friction) are turned into a
+    FatalIOError with the file name and the sub-dictionary concerned.
+
+    Placement checks, each naming the block(s) (blocks[i] for the list,
+    generate[j] for the generator):
+    - an element whose centre is outside the mesh (when a mesh is given), or
+      that reaches through a wall plane: distance to the plane < r (1 - tol);
+    - two blocks that overlap: |c_a - c_b| < r_a + r_b - tol min(r_a, r_b)
+      for an element of each;
+    with tol = dem.overlapTolerance for listed blocks (as the core's
+    world::check) and tol = 0 for generated ones.
+
+    The generator draws positions uniformly in [boxMin, boxMax] (the block's
+    centre of mass) and orientations (a uniform angle about z in 2D, a
+    uniform random rotation in 3D, or the given angle) from OpenFOAM's
+    Random(seed), the same sequence on every processor, and keeps a draw
+    when it passes the placement checks; it stops with a FatalIOError after
+    maxAttempts draws.
+
+Usage
+    constant/blockProperties:
+    \verbatim
+    dem
+    {
+        contactModel        linearSpringDashpot; // or hertzMindlin
+        referenceVelocity   1;      // [m/s] Hertz-matched linear spring
+        youngsModulusScale  1e-3;   // reduced modulus (<= 1) for speed
+        stepFraction        0.02;   // sub-step / shortest contact time
+        fixedStep           0;      // optional: > 0 user's sub-step [s]
+        overlapTolerance    0.02;   // optional: allowed initial overlap
+                                    // / smaller radius
+    }
+
+    meshWalls                       // optional, see meshWalls.H
+    {
+        use         true;
+        // material concrete;           // default: rigid walls
+    }
+
+    walls                           // optional extra planes
+    {
+        ramp { point (0 0 0); normal (-0.5 1 0); }  // normal into domain
+        // optional: material concrete;  (default: rigid wall)
+    }
+
+    materials
+    {
+        concrete
+        {
+            density         2300;   // [kg/m3]
+            youngsModulus   3e10;   // [Pa]
+            poissonRatio    0.2;    // (-1, 0.5)
+            friction        0.5;    // >= 0
+            restitution     0.5;    // (0, 1]
+        }
+    }
+
+    shapes
+    {
+        plate4 { type plate; nElements 4; radius 0.005; spacing 0.01; }
+        sq     { type square; radius 0.005; }     // 2x2 elements
+        tri    { type triangle; radius 0.005; }
+        x5     { type cross; radius 0.005; }
+        custom { type elements; elements ((0 0 0 0.005) (0.008 0 0 0.005)); }
+                                            // (x y z radius) in the shape frame
+    }
+
+    blocks
+    (
+        {
+            shape       plate4;
+            material    concrete;
+            position    (0 0.1 0);      // centre of mass; 2D: z := mid-plane
+            angle       5;              // [deg] about axis (default z)
+            // axis     (0 0 1);        // 3D only
+            // quaternion (1 0 0 0);    // 3D: (w x y z) instead of angle
+            velocity    (0 0 0);        // optional
+            omega       (0 0 0);        // optional [rad/s]
+            fixed       false;          // optional: never moves
+        }
+    );
+
+    generate                        // optional
+    {
+        shape       plate4;
+        material    concrete;
+        number      50;
+        boxMin      (-0.1 0.05 0);
+        boxMax      ( 0.1 0.30 0);
+        seed        1;
+        angle       random;         // or a value [deg]
+        maxAttempts 100000;         // optional, default 1000*number
+    }
+    \endverbatim
+
+SourceFiles
+    blockBuilder.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef blockBuilder_H
+#define blockBuilder_H
+
+#include "dictionary.H"
+#include "polyMesh.H"
+#include "HashTable.H"
+#include "world.H"
+
+#include <string>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class blockBuilder Declaration
+\*---------------------------------------------------------------------------*/
+
+class blockBuilder
+{
+    // Private Data
+
+        //- The blockProperties dictionary
+        const dictionary& dict_;
+
+        //- Problem dimension (2 or 3)
+        const label nDim_;
+
+        //- 2D: depth that masses are per
+        const scalar depth_;
+
+        //- 2D: z of the mid-plane
+        const scalar zMid_;
+
+        //- Allowed initial overlap / smaller radius (dem overlapTolerance)
+        scalar overlapTol_;
+
+        //- Material and shape names -> index in the world
+        HashTable<label> materials_;
+        HashTable<label> shapes_;
+
+        //- The shapes (index as in the world) and walls added
+        std::vector<clumpDEM::shape> shapeList_;
+        std::vector<clumpDEM::wall> walls_;
+
+        //- Name of each block, for messages
+        std::vector<std::string> blockNames_;
+
+
+    // Private Member Functions
+
+        //- Read the materials into the world
+        void addMaterials(clumpDEM::world& w);
+
+        //- Read the shapes into the world
+        void addShapes(clumpDEM::world& w);
+
+        //- Construct one shape from its dictionary
+        clumpDEM::shape readShape(const dictionary& d) const;
+
+        //- Index of the named shape/material, FatalIOError if unknown
+        label lookupIndex
+        (
+            const dictionary& d,
+            const word& key,
+            const HashTable<label>& table
+        ) const;
+
+        //- Orientation from angle [deg] (+ axis) or quaternion entries
+        clumpDEM::quaternion readOrientation(const dictionary& d) const;
+
+        //- Placement problem of a candidate block, empty if none.
+        //  Checks walls, the mesh (if given) and the blocks already added.
+        std::string placementError
+        (
+            const clumpDEM::world& w,
+            const clumpDEM::shape& s,
+            const clumpDEM::vector& x,
+            const clumpDEM::quaternion& q,
+            const polyMesh* mesh,
+            const scalar tol
+        ) const;
+
+        //- The planes of the walls sub-dictionary
+        std::vector<clumpDEM::wall> readWalls() const;
+
+        //- Read and add the listed blocks
+        void addBlocks(clumpDEM::world& w, const polyMesh* mesh);
+
+        //- Run the generator
+        void generate(clumpDEM::world& w, const polyMesh* mesh);
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the blockProperties dictionary, problem dimension
+        //- and (2D) depth and mid-plane z
+        blockBuilder
+        (
+            const dictionary& dict,
+            label nDim,
+            scalar depth,
+            scalar zMid
+        );
+
+
+    // Member Functions
+
+        //- DEM settings from the dem sub-dictionary
+        static clumpDEM::settings readSettings
+        (
+            const dictionary& dict,
+            label nDim,
+            scalar depth,
+            const vector& g
+        );
+
+        //- Add materials, shapes, the walls (the mesh's given, then the
+        //- listed ones) and all blocks to w.
+        //  mesh (may be nullptr): element centres must lie inside it.
+        void build
+        (
+            clumpDEM::world& w,
+            const std::vector<clumpDEM::wall>& meshWallList,
+            const polyMesh* mesh
+        );
+
+        //- The walls added to the world
+        const std::vector<clumpDEM::wall>& walls() const { return walls_; }
+
+        //- Name of each block (blocks[i], generate[j])
+        const std::vector<std::string>& blockNames() const
+        {
+            return blockNames_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

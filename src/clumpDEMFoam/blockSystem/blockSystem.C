@@ -1,0 +1,311 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: OpenFOAM layer of the clumpDEM core
+\*---------------------------------------------------------------------------*/
+
+#include "blockSystem.H"
+#include "blockBuilder.H"
+#include "meshWalls.H"
+#include "clumpDEMFoamTools.H"
+#include "uniformDimensionedFields.H"
+#include "cpuTime.H"
+#include "Pstream.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(blockSystem, 0);
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+Foam::vector Foam::blockSystem::readGravity() const
+{
+    const IOobject io
+    (
+        "g",
+        mesh_.time().constant(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false           // not registered: the solver may have its own g
+    );
+    if (!io.typeHeaderOk<uniformDimensionedVectorField>(true))
+    {
+        FatalErrorInFunction
+            << "constant/g is missing: the DEM needs the gravity vector"
+            << " (file " << io.objectPath() << ")" << exit(FatalError);
+    }
+    return uniformDimensionedVectorField(io).value();
+}
+
+
+void Foam::blockSystem::setDimensions()
+{
+    const boundBox& bb = mesh_.bounds();
+
+    if (mesh_.nSolutionD() == 3)
+    {
+        nDim_ = 3;
+        depth_ = 1;
+        zMid_ = 0;
+        return;
+    }
+
+    if (mesh_.nSolutionD() != 2 || mesh_.solutionD()[vector::Z] != -1)
+    {
+        FatalErrorInFunction
+            << "the DEM runs in 3D or in 2D with z as the empty direction;"
+            << " this mesh has " << mesh_.nSolutionD()
+            << " solution directions, solutionD " << mesh_.solutionD()
+            << exit(FatalError);
+    }
+
+    // One cell thick in z: every point on the front or back plane
+    const scalar zMin = bb.min().z();
+    const scalar zMax = bb.max().z();
+    const scalar tol = 1e-6*(zMax - zMin);
+    label nOff = 0;
+    for (const point& p : mesh_.points())
+    {
+        if (mag(p.z() - zMin) > tol && mag(p.z() - zMax) > tol)
+        {
+            ++nOff;
+        }
+    }
+    reduce(nOff, sumOp<label>());
+    if (nOff > 0)
+    {
+        FatalErrorInFunction
+            << "2D case: the mesh must be one cell thick in z, but " << nOff
+            << " points lie between z = " << zMin << " and z = " << zMax
+            << exit(FatalError);
+    }
+
+    nDim_ = 2;
+    depth_ = zMax - zMin;
+    zMid_ = 0.5*(zMin + zMax);
+}
+
+
+Foam::fileName Foam::blockSystem::statePath(const word& timeName) const
+{
+    return mesh_.time().path()/timeName/"uniform"/"blockState";
+}
+
+
+bool Foam::blockSystem::readState()
+{
+    const fileName path(statePath(mesh_.time().timeName()));
+
+    // The master reads, every processor gets the same text
+    bool found = false;
+    string text;
+    if (Pstream::master())
+    {
+        std::ifstream is(path);
+        if (is.good())
+        {
+            found = true;
+            text.assign
+            (
+                std::istreambuf_iterator<char>(is),
+                std::istreambuf_iterator<char>()
+            );
+        }
+    }
+    Pstream::scatter(found);
+    if (!found)
+    {
+        return false;
+    }
+    Pstream::scatter(text);
+
+    std::istringstream is(text);
+    try
+    {
+        world_->read(is);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "cannot restore the blocks from " << path << ": " << e.what()
+            << exit(FatalError);
+    }
+    if (world_->nBlocks() != label(blockNames_.size()))
+    {
+        FatalErrorInFunction
+            << path << " holds " << world_->nBlocks() << " blocks but "
+            << dict_.name() << " defines " << blockNames_.size()
+            << exit(FatalError);
+    }
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::blockSystem::blockSystem(const fvMesh& mesh)
+:
+    regIOobject
+    (
+        IOobject
+        (
+            "blockSystem",
+            mesh.time().timeName(),
+            "uniform",
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE,
+            true
+        )
+    ),
+    mesh_(mesh),
+    dict_
+    (
+        IOobject
+        (
+            "blockProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    ),
+    nDim_(3),
+    depth_(1),
+    zMid_(0),
+    cpuTime_(0),
+    startTimeName_(mesh.time().timeName()),
+    vtk_
+    (
+        mesh.time().globalPath()/"VTK"/"blocks",
+        mesh.time().value(),
+        dict_.subOrEmptyDict("vtk").getOrDefault<label>("circleSegments", 24)
+    ),
+    tableIndex_(-1),
+    vtkIndex_(-1)
+{
+    setDimensions();
+    const vector g(readGravity());
+
+    // Everything is read and checked before the first block is placed
+    const clumpDEM::settings s
+    (
+        blockBuilder::readSettings(dict_, nDim_, depth_, g)
+    );
+    const std::vector<clumpDEM::wall> meshWallList
+    (
+        meshWalls::planes(mesh_, dict_.subOrEmptyDict("meshWalls"))
+    );
+
+    world_ = callDEM
+    (
+        dict_.subDict("dem"), "DEM settings",
+        [&]{ return std::unique_ptr<clumpDEM::world>(new clumpDEM::world(s)); }
+    );
+
+    blockBuilder builder(dict_, nDim_, depth_, zMid_);
+    builder.build(*world_, meshWallList, &mesh_);
+    walls_ = builder.walls();
+    if (walls_.empty())
+    {
+        WarningInFunction
+            << "no DEM walls: the mesh has no planar wall patches and "
+            << dict_.name() << " lists no walls" << endl;
+    }
+    blockNames_ = builder.blockNames();
+
+    const bool restarted = readState();
+
+    Info<< "blockSystem: " << world_->nBlocks() << " blocks, "
+        << (nDim_ == 2 ? "2D (depth " : "3D") ;
+    if (nDim_ == 2)
+    {
+        Info<< depth_ << " m, mid-plane z = " << zMid_ << ")";
+    }
+    Info<< ", " << walls_.size() << " walls:";
+    for (const clumpDEM::wall& w : walls_)
+    {
+        Info<< ' ' << w.name.c_str();
+    }
+    Info<< nl
+        << "    contact model " << s.contactModel.c_str()
+        << ", stable DEM step " << world_->stableStep() << " s" << nl
+        << "    state " << (restarted ? "restored from " : "from ")
+        << (restarted ? statePath(mesh_.time().timeName()) : dict_.objectPath())
+        << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::blockSystem::advance(scalar dt)
+{
+    Foam::cpuTime timer;
+    world_->advance(dt);
+    cpuTime_ = timer.cpuTimeIncrement();
+}
+
+
+Foam::scalar Foam::blockSystem::maxOverlap() const
+{
+    const clumpDEM::world& w = *world_;
+    scalar maxDelta = 0;
+
+    for (int a = 0; a < w.nBlocks(); ++a)
+    {
+        const std::vector<clumpDEM::element>& ea = w.shapeOf(a).elements();
+        for (int i = 0; i < static_cast<int>(ea.size()); ++i)
+        {
+            const clumpDEM::vector ca = w.elementCentre(a, i);
+
+            for (const clumpDEM::wall& wl : walls_)
+            {
+                maxDelta = max
+                (
+                    maxDelta,
+                    ea[i].radius - wl.normal.dot(ca - wl.point)
+                );
+            }
+
+            for (int b = a + 1; b < w.nBlocks(); ++b)
+            {
+                const std::vector<clumpDEM::element>& eb =
+                    w.shapeOf(b).elements();
+                for (int j = 0; j < static_cast<int>(eb.size()); ++j)
+                {
+                    const clumpDEM::vector cb = w.elementCentre(b, j);
+                    maxDelta = max
+                    (
+                        maxDelta,
+                        ea[i].radius + eb[j].radius - (cb - ca).norm()
+                    );
+                }
+            }
+        }
+    }
+    return maxDelta;
+}
+
+
+Foam::scalar Foam::blockSystem::kineticEnergy() const
+{
+    return world_->kineticEnergy();
+}
+
+
+Foam::scalar Foam::blockSystem::maxSpeed() const
+{
+    scalar u = 0;
+    for (int b = 0; b < world_->nBlocks(); ++b)
+    {
+        u = max(u, scalar(world_->blockAt(b).v.norm()));
+    }
+    return u;
+}
+
+
+// ************************************************************************* //

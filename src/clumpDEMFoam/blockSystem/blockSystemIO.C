@@ -1,0 +1,137 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: OpenFOAM layer of the clumpDEM core
+
+Description
+    Output of blockSystem: blockState, VTK, table (see blockSystem.H).
+
+\*---------------------------------------------------------------------------*/
+
+#include "blockSystem.H"
+#include "OSspecific.H"
+#include "Pstream.H"
+#include "unitConversion.H"
+
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::blockSystem::writeData(Ostream& os) const
+{
+    std::ostringstream state;
+    world_->write(state);
+    os.writeQuoted(state.str(), false);
+    return os.good();
+}
+
+
+bool Foam::blockSystem::writeObject
+(
+    IOstream::streamFormat,
+    IOstream::versionNumber,
+    IOstream::compressionType,
+    const bool
+) const
+{
+    const Time& runTime = mesh_.time();
+
+    if (Pstream::master())
+    {
+        const fileName path(statePath(runTime.timeName()));
+        mkDir(path.path());
+        std::ofstream os(path);
+        world_->write(os);
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "cannot write " << path << exit(FatalError);
+        }
+    }
+
+    writeOutput();
+    return true;
+}
+
+
+void Foam::blockSystem::writeOutput() const
+{
+    const Time& runTime = mesh_.time();
+
+    if (vtkIndex_ != runTime.timeIndex())
+    {
+        vtk_.write(*world_, nDim_, runTime.timeIndex(), runTime.value());
+        vtkIndex_ = runTime.timeIndex();
+    }
+    writeTable();
+}
+
+
+void Foam::blockSystem::writeTable() const
+{
+    const Time& runTime = mesh_.time();
+
+    if (tableIndex_ == runTime.timeIndex())
+    {
+        return;
+    }
+    tableIndex_ = runTime.timeIndex();
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    if (!table_)
+    {
+        const fileName dir
+        (
+            runTime.globalPath()/"postProcessing"/"blocks"/startTimeName_
+        );
+        mkDir(dir);
+        table_.reset(new std::ofstream(dir/"blockState.dat"));
+        std::ofstream& os = *table_;
+        os  << "# blockSystem: state of every block at the written times"
+            << nl << "# " << (nDim_ == 2 ? "2D, angle about z [deg]" : "3D")
+            << "; fContact: mean contact force of the last advance,"
+            << " fExt: external force held over it" << nl
+            << "# time block x y z "
+            << (nDim_ == 2 ? "angle" : "qw qx qy qz")
+            << " vx vy vz omegax omegay omegaz"
+            << " fContactx fContacty fContactz fExtx fExty fExtz" << nl;
+        os << std::setprecision(std::numeric_limits<double>::max_digits10);
+    }
+
+    std::ofstream& os = *table_;
+    const auto put = [&os](const clumpDEM::vector& v)
+    {
+        os << ' ' << v.x() << ' ' << v.y() << ' ' << v.z();
+    };
+
+    for (int b = 0; b < world_->nBlocks(); ++b)
+    {
+        const clumpDEM::world::block& k = world_->blockAt(b);
+        os << runTime.value() << ' ' << b;
+        put(k.x);
+        if (nDim_ == 2)
+        {
+            // Angle about z in (-180, 180]
+            const scalar sign = (k.q.w() < 0 ? -1 : 1);
+            os << ' ' << radToDeg(2*std::atan2(sign*k.q.z(), sign*k.q.w()));
+        }
+        else
+        {
+            os  << ' ' << k.q.w() << ' ' << k.q.x() << ' ' << k.q.y()
+                << ' ' << k.q.z();
+        }
+        put(k.v);
+        put(k.omega);
+        put(k.fContact);
+        put(k.fExt);
+        os << '\n';
+    }
+    os.flush();
+}
+
+
+// ************************************************************************* //

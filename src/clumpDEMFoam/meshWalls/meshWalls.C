@@ -1,0 +1,225 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: OpenFOAM layer of the clumpDEM core
+\*---------------------------------------------------------------------------*/
+
+#include "meshWalls.H"
+#include "wallPolyPatch.H"
+#include "wordRes.H"
+#include "SubField.H"
+#include "Pstream.H"
+#include "clumpDEMFoamTools.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// One planar piece: accumulated area, area x normal, area x centre
+struct piece
+{
+    Foam::label patchi;
+    Foam::scalar area;
+    Foam::vector areaNormal;
+    Foam::vector areaCentre;
+
+    Foam::vector normal() const { return areaNormal/Foam::mag(areaNormal); }
+    Foam::vector centre() const { return areaCentre/area; }
+};
+
+
+// Add a face (or a processor's piece) to the matching piece of the list
+void addTo
+(
+    std::vector<piece>& pieces,
+    const piece& p,
+    const Foam::scalar normalTol,
+    const Foam::scalar offsetTol
+)
+{
+    const Foam::vector n(p.normal());
+    const Foam::scalar d = n & p.centre();
+
+    for (piece& q : pieces)
+    {
+        const Foam::vector nq(q.normal());
+        if
+        (
+            q.patchi == p.patchi
+         && 1 - (n & nq) < normalTol
+         && Foam::mag(d - (nq & q.centre())) < offsetTol
+        )
+        {
+            q.area += p.area;
+            q.areaNormal += p.areaNormal;
+            q.areaCentre += p.areaCentre;
+            return;
+        }
+    }
+    pieces.push_back(p);
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+std::vector<clumpDEM::wall> Foam::meshWalls::planes
+(
+    const polyMesh& mesh,
+    const dictionary& controls
+)
+{
+    std::vector<clumpDEM::wall> walls;
+
+    if (!controls.getOrDefault<bool>("use", true))
+    {
+        return walls;
+    }
+
+    const scalar normalTol = controls.getOrDefault<scalar>("normalTol", 1e-6);
+    const scalar L = mesh.bounds().mag();
+    const scalar offsetTol =
+        controls.getOrDefault<scalar>("offsetTol", 1e-6)*L;
+    const label maxPlanes = controls.getOrDefault<label>("maxPlanes", 20);
+    wordRes selected;
+    const bool useSelection = controls.readIfPresent("patches", selected);
+
+    if (normalTol <= 0 || offsetTol <= 0 || maxPlanes < 1)
+    {
+        FatalIOErrorInFunction(controls)
+            << "normalTol, offsetTol and maxPlanes must be positive"
+            << exit(FatalIOError);
+    }
+
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+
+    // Pieces of this processor's faces
+    std::vector<piece> local;
+    forAll(patches, patchi)
+    {
+        const polyPatch& pp = patches[patchi];
+        if (!isA<wallPolyPatch>(pp))
+        {
+            continue;
+        }
+        if (useSelection && !selected.match(pp.name()))
+        {
+            continue;
+        }
+        const vectorField Sfs(pp.faceAreas());
+        const vectorField Cfs(pp.faceCentres());
+        forAll(pp, facei)
+        {
+            const vector& Sf = Sfs[facei];
+            const scalar a = mag(Sf);
+            if (a < VSMALL)
+            {
+                continue;
+            }
+            addTo
+            (
+                local,
+                piece{patchi, a, -Sf, a*Cfs[facei]},
+                normalTol,
+                offsetTol
+            );
+        }
+    }
+
+    // Gather all processors' pieces; every processor merges them alike
+    List<List<scalar>> allData(Pstream::nProcs());
+    {
+        List<scalar>& data = allData[Pstream::myProcNo()];
+        data.setSize(8*local.size());
+        label i = 0;
+        for (const piece& p : local)
+        {
+            data[i++] = p.patchi;
+            data[i++] = p.area;
+            for (direction d = 0; d < 3; ++d) data[i++] = p.areaNormal[d];
+            for (direction d = 0; d < 3; ++d) data[i++] = p.areaCentre[d];
+        }
+    }
+    Pstream::gatherList(allData);
+    Pstream::scatterList(allData);
+
+    std::vector<piece> global;
+    for (const List<scalar>& data : allData)
+    {
+        for (label i = 0; i + 7 < data.size(); i += 8)
+        {
+            const piece p
+            {
+                label(data[i] + 0.5),
+                data[i + 1],
+                vector(data[i + 2], data[i + 3], data[i + 4]),
+                vector(data[i + 5], data[i + 6], data[i + 7])
+            };
+            addTo(global, p, normalTol, offsetTol);
+        }
+    }
+
+    // Pieces per patch: too many -> curved, ignored
+    labelList nPieces(patches.size(), Zero);
+    for (const piece& p : global)
+    {
+        ++nPieces[p.patchi];
+    }
+    forAll(nPieces, patchi)
+    {
+        if (nPieces[patchi] > maxPlanes)
+        {
+            WarningInFunction
+                << "wall patch " << patches[patchi].name() << " has "
+                << nPieces[patchi] << " planar pieces (more than maxPlanes "
+                << maxPlanes << "): taken as curved, NOT a DEM wall."
+                << " Give it as planes in blockProperties." << endl;
+        }
+    }
+
+    // Convexity: the whole mesh must lie on the inner side of each plane
+    const pointField& pts = mesh.points();
+    labelList count(patches.size(), Zero);
+    for (const piece& p : global)
+    {
+        if (nPieces[p.patchi] > maxPlanes)
+        {
+            continue;
+        }
+        const vector n(p.normal());
+        const vector c(p.centre());
+        scalar minDist = GREAT;
+        forAll(pts, pointi)
+        {
+            minDist = min(minDist, n & (pts[pointi] - c));
+        }
+        reduce(minDist, minOp<scalar>());
+
+        const word& patchName = patches[p.patchi].name();
+        const word name =
+        (
+            nPieces[p.patchi] == 1
+          ? patchName
+          : word(patchName + "_" + Foam::name(count[p.patchi]))
+        );
+
+        if (minDist < -offsetTol)
+        {
+            WarningInFunction
+                << "plane " << name << " (point " << c << ", normal " << n
+                << ") has mesh points " << -minDist << " outside it:"
+                << " the domain is not convex there, NOT a DEM wall."
+                << " Give the wall as planes in blockProperties." << endl;
+        }
+        else
+        {
+            walls.push_back(clumpDEM::wall{name, toDEM(c), toDEM(n)});
+        }
+        ++count[p.patchi];
+    }
+
+    return walls;
+}
+
+
+// ************************************************************************* //

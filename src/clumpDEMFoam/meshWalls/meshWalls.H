@@ -1,0 +1,86 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: OpenFOAM layer of the clumpDEM core
+
+Class
+    Foam::meshWalls
+
+Description
+    The DEM walls taken from a mesh: the planar pieces of its wall-type
+    patches, as infinite planes with the unit normal pointing INTO the domain.
+
+    Every face f of a wall patch has the inward unit normal n_f = -S_f/|S_f|
+    and the plane offset d_f = n_f . C_f.  Faces whose normals agree within
+    the angle tolerance (1 - n_a . n_b < normalTol) and whose offsets agree
+    within offsetTol times the mesh size are one plane; the plane's point is
+    the area-weighted centre of its faces and its normal their area-weighted
+    mean normal.  A plane becomes a DEM wall only if the whole mesh lies on
+    its inner side (every mesh point has n . (p - p0) >= -offsetTol*L): an
+    infinite plane is a valid contact surface only where the domain is convex
+    there.  Pieces that fail this test, and patches that break into more than
+    maxPlanes pieces (curved walls), are left out with a warning; give such
+    walls as planes in blockProperties instead.
+
+    Parallel: the planes of every processor are gathered and merged in
+    processor order, so all processors get the same list.
+
+Usage
+    \verbatim
+    std::vector<clumpDEM::wall> walls = meshWalls::planes(mesh);
+    \endverbatim
+
+    Optional entries of the blockProperties sub-dictionary meshWalls:
+    \table
+        Property     | Description                           | Default
+        use          | take walls from the mesh               | true
+        normalTol    | 1 - cos(angle) for faces of one plane  | 1e-6
+        offsetTol    | offset tolerance / mesh size           | 1e-6
+        maxPlanes    | more pieces in a patch: curved, ignored | 20
+        patches      | only these wall patches (wordRes)      | all
+    \endtable
+
+SourceFiles
+    meshWalls.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef meshWalls_H
+#define meshWalls_H
+
+#include "polyMesh.H"
+#include "dictionary.H"
+#include "world.H"
+
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class meshWalls Declaration
+\*---------------------------------------------------------------------------*/
+
+class meshWalls
+{
+public:
+
+    //- The planar wall pieces of the mesh's wall patches (see above);
+    //  controls from the optional dictionary (may be empty)
+    static std::vector<clumpDEM::wall> planes
+    (
+        const polyMesh& mesh,
+        const dictionary& controls
+    );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
