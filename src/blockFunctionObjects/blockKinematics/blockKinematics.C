@@ -40,9 +40,13 @@ Foam::scalar Foam::functionObjects::blockKinematics::unwrap
 void Foam::functionObjects::blockKinematics::writeFileHeader
 (
     Ostream& os,
-    const label nDim
+    const blockSystem& bs,
+    const labelList& list
 )
 {
+    const label nDim = bs.nDim();
+    const clumpDEM::world& w = bs.world();
+
     writeHeader(os, "Block kinematics and forces (blockSystem)");
     writeHeader
     (
@@ -58,6 +62,26 @@ void Foam::functionObjects::blockKinematics::writeFileHeader
     );
     writeHeaderValue(os, "nDim", nDim);
     scales_.writeHeader(*this, os);
+
+    // The shapes, so that block outlines can be drawn from the table
+    writeHeader
+    (
+        os,
+        "element <block> <element> <offset x y z in the body frame> <radius>"
+    );
+    for (const label b : list)
+    {
+        const auto& els = w.shapeOf(b).elements();
+        for (size_t e = 0; e < els.size(); ++e)
+        {
+            OStringStream line;
+            line.precision(writePrecision_);
+            line<< "element " << b << ' ' << label(e) << ' '
+                << els[e].offset.x() << ' ' << els[e].offset.y() << ' '
+                << els[e].offset.z() << ' ' << els[e].radius;
+            writeHeader(os, line.str());
+        }
+    }
 
     writeCommented(os, "Time");
     wordList cols({"block", "x", "y", "z"});
@@ -178,7 +202,7 @@ bool Foam::functionObjects::blockKinematics::write()
     }
     if (!writtenHeader_)
     {
-        writeFileHeader(file(), nDim);
+        writeFileHeader(file(), bs, list);
     }
 
     const scalar t = mesh_.time().timeOutputValue();

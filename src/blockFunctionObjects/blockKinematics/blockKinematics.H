@@ -28,6 +28,11 @@ Description
     contact force of the last advance (fContact) [N]; in 2D forces are per
     the mesh depth as the DEM's are.
 
+    The header also lists every written block's elements (offset in the body
+    frame and radius, lines "# element <block> <element> ox oy oz r"), so
+    that outlines can be drawn from the table alone
+    (tools/plotBlockSettling.py).
+
     Dimensionless forms ("Star"), with the scales of blockScales written in
     the file header:
         t* = t/T,  x* = x/L,  v* = v/U,  w* = w T,  F* = F/W
@@ -118,8 +123,14 @@ class blockKinematics
 
     // Private Member Functions
 
-        //- Write the header
-        void writeFileHeader(Ostream& os, const label nDim);
+        //- Write the header (scales, the elements of the listed blocks,
+        //- column names)
+        void writeFileHeader
+        (
+            Ostream& os,
+            const blockSystem& bs,
+            const labelList& list
+        );
 
         //- No copy construct
         blockKinematics(const blockKinematics&) = delete;

@@ -84,8 +84,8 @@ def main(case):
 
     _, dist, dhead = table(case, 'PkSGS1', 'PkSGSDistribution.dat')
     _, stat, _ = table(case, 'strainRate1', 'strainRateStatistics.dat')
-    check('PkSGS1 rows (one per time step)', len(dist), 10, 10)
-    check('strainRate1 rows (one per time step)', len(stat), 10, 10)
+    check('PkSGS1 rows (one per time step)', len(dist), 20, 20)
+    check('strainRate1 rows (one per time step)', len(stat), 20, 20)
     if len(dist):
         check('PkSGS1 max |row sum - 1|',
               np.max(abs(dist[:, 1:].sum(axis=1) - 1)), 0, 1e-12)
@@ -120,12 +120,12 @@ def main(case):
 
     # The ready-made includes etc/caseDicts/lesStatistics, nearBedVelocity
     _, rows, _ = table(case, 'PkSGS', 'PkSGSDistribution.dat')
-    check('lesStatistics PkSGS rows', len(rows), 10, 10)
+    check('lesStatistics PkSGS rows', len(rows), 20, 20)
     if len(rows):
         check('lesStatistics PkSGS max |row sum - 1|',
               np.max(abs(rows[:, 1:].sum(axis=1) - 1)), 0, 1e-12)
     _, rows, _ = table(case, 'strainRate', 'strainRateStatistics.dat')
-    check('lesStatistics strainRate rows', len(rows), 10, 10)
+    check('lesStatistics strainRate rows', len(rows), 20, 20)
     if len(rows) and len(stat):
         check('lesStatistics strainRate = strainRate1',
               np.max(abs(rows - stat)), 0, 0)

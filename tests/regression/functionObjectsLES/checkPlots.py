@@ -1,0 +1,52 @@
+"""Check tools/plotBlockSettling.py: its Welch spectrum finds the frequency
+and the power of a known sinusoid, and it makes readable PNGs of the
+LES figures (spectrum, pksgs, nearbed) from the case's tables.
+
+Usage: checkPlots.py <case dir> <tools dir>; exit 0 when all checks pass."""
+import os
+import subprocess
+import sys
+import numpy as np
+
+case, tools = sys.argv[1], sys.argv[2]
+sys.path.insert(0, tools)
+import plotBlockSettling as pbs     # noqa: E402
+
+failures = []
+
+
+def check(what, value, lo, hi):
+    ok = lo <= value <= hi
+    print('%-58s %-4s %.6g (allowed %.3g .. %.3g)'
+          % (what, 'ok' if ok else 'FAIL', value, lo, hi))
+    if not ok:
+        failures.append(what)
+
+
+# Sinusoid of amplitude a at f0 plus a mean: PSD peak at f0, and the
+# integral of the PSD = variance a^2/2 (Parseval, Hann window normalised)
+dt, f0, a = 0.01, 3.7, 0.5
+t = np.arange(0, 40, dt)
+f, p, n = pbs.welch(t, 2.0 + a * np.sin(2 * np.pi * f0 * t), 4)
+df = f[1] - f[0]
+check('welch: peak frequency - f0 [bins]', (f[np.argmax(p)] - f0) / df,
+      -1, 1)
+check('welch: integral of PSD / variance', np.sum(p) * df / (a * a / 2),
+      0.97, 1.03)
+check('welch: windows', n, 4, 10)
+
+out = os.path.join(case, 'plots')
+rc = subprocess.call([sys.executable, os.path.join(tools,
+                      'plotBlockSettling.py'), case, case, '--label',
+                      'run,copy', '--what', 'spectrum,pksgs,nearbed',
+                      '--out', out, '--L', '0.1', '--U', '0.5'])
+check('plotBlockSettling.py exit status', rc, 0, 0)
+for name in ('spectrum', 'pksgs', 'nearbed'):
+    path = os.path.join(out, name + '.png')
+    size = os.path.getsize(path) if os.path.isfile(path) else 0
+    check(name + '.png size [bytes]', size, 10000, 1e7)
+
+if failures:
+    print('FAILED: %d checks: %s' % (len(failures), ', '.join(failures)))
+    sys.exit(1)
+print('all plot checks passed')
