@@ -215,6 +215,17 @@ def units(dimless, star, plain):
     return star if dimless else plain
 
 
+def finish(fig, axes, out, name):
+    """Grid and legend on each axis, then write out/name.png."""
+    for ax in axes:
+        ax.grid(alpha=0.3, which='both')
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name + '.png'), dpi=130)
+    plt.close(fig)
+
+
 def fig_trajectory(cases, args, out):
     fig, ax = plt.subplots(figsize=(6, 8))
     for i, case in enumerate(cases):
@@ -245,11 +256,7 @@ def fig_trajectory(cases, args, out):
     ax.set_title('Block %d: positions at %d instants (labels: %s)'
                  % (args.block, args.snapshots, units(dl, 't/T', 't [s]')),
                  fontsize=9)
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'trajectory.png'), dpi=130)
-    plt.close(fig)
+    finish(fig, [ax], out, 'trajectory')
 
 
 def fig_tilt(cases, args, out):
@@ -263,11 +270,7 @@ def fig_tilt(cases, args, out):
     ax.set_ylabel('tilt angle [deg]')
     ax.set_title('Block %d tilt' % args.block, fontsize=9)
     ax.axhline(0, color='k', lw=0.5)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'tilt.png'), dpi=130)
-    plt.close(fig)
+    finish(fig, [ax], out, 'tilt')
 
 
 def welch(t, s, segments):
@@ -312,11 +315,7 @@ def fig_spectrum(cases, args, out):
     ax.set_ylabel(units(dl, 'PSD of <|S|> T   [per unit f T]',
                         'PSD of <|S|> [1/s^2 / Hz]'))
     ax.set_title('Power spectrum of the averaged resolved |S|', fontsize=9)
-    ax.grid(alpha=0.3, which='both')
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'spectrum.png'), dpi=130)
-    plt.close(fig)
+    finish(fig, [ax], out, 'spectrum')
 
 
 def fig_pksgs(cases, args, out):
@@ -361,11 +360,7 @@ def fig_pksgs(cases, args, out):
         a2.set_xscale('log')
     a2.set_xlabel(a1.get_ylabel())
     a2.set_ylabel('fraction of cells in the band')
-    a2.grid(alpha=0.3)
-    a2.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'pksgs.png'), dpi=130)
-    plt.close(fig)
+    finish(fig, [a2], out, 'pksgs')
 
 
 def nearbed_file(case, want):
@@ -401,11 +396,7 @@ def fig_nearbed(cases, args, out):
     ax.set_ylabel(units(dl, 'velocity / U', 'velocity [m/s]'))
     ax.set_title('Near-bed velocity along y = %.3g %s'
                  % (height / L, units(dl, 'L', 'm')), fontsize=9)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'nearbed.png'), dpi=130)
-    plt.close(fig)
+    finish(fig, [ax], out, 'nearbed')
 
 
 def fig_mound(cases, args, out):
@@ -442,11 +433,7 @@ def fig_mound(cases, args, out):
     ax.set_xlabel(units(dl, 's / L (along the bed)', 's [m]'))
     ax.set_ylabel(units(dl, 'H / L', 'H [m]'))
     ax.set_title('Deposit profile (t = %s)' % t, fontsize=9)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'mound.png'), dpi=130)
-    plt.close(fig)
+    finish(fig, [ax], out, 'mound')
 
 
 FIGURES = {'trajectory': fig_trajectory, 'tilt': fig_tilt,

@@ -4,6 +4,7 @@
 
 #include "PkSGS.H"
 #include "addToRunTimeSelectionTable.H"
+#include "dictionaryTools.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -23,41 +24,6 @@ Foam::functionObjects::PkSGS::solidRuleNames
     { solidRule::exclude, "exclude" },
     { solidRule::ignore, "ignore" },
 });
-
-
-namespace
-{
-    // Read a bound that is either a number or the word "automatic";
-    // true when automatic
-    bool readBound
-    (
-        const Foam::dictionary& dict,
-        const Foam::word& key,
-        Foam::scalar& value
-    )
-    {
-        using namespace Foam;
-        if (!dict.found(key))
-        {
-            return true;
-        }
-        ITstream& is = dict.lookup(key);
-        token t(is);
-        if (t.isWord() && t.wordToken() == "automatic")
-        {
-            return true;
-        }
-        if (t.isNumber())
-        {
-            value = t.number();
-            return false;
-        }
-        FatalIOErrorInFunction(dict)
-            << "Entry " << key << ": expected a number or 'automatic', got "
-            << t.info() << exit(FatalIOError);
-        return true;
-    }
-}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -285,17 +251,12 @@ bool Foam::functionObjects::PkSGS::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    const word bands(dict.getOrDefault<word>("bands", "logarithmic"));
-    if (bands != "logarithmic" && bands != "linear")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry bands: logarithmic or linear, got " << bands
-            << exit(FatalIOError);
-    }
-    logarithmic_ = (bands == "logarithmic");
-
-    autoMin_ = readBound(dict, "min", min_);
-    autoMax_ = readBound(dict, "max", max_);
+    logarithmic_ = dictionaryTools::readChoice
+    (
+        dict, "bands", "logarithmic", "linear", "logarithmic"
+    );
+    autoMin_ = dictionaryTools::readNumberOrAutomatic(dict, "min", min_);
+    autoMax_ = dictionaryTools::readNumberOrAutomatic(dict, "max", max_);
     decades_ = dict.getOrDefault<scalar>("decades", 6);
     if (!(decades_ > 0))
     {
@@ -316,14 +277,10 @@ bool Foam::functionObjects::PkSGS::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    const word weighting(dict.getOrDefault<word>("weighting", "cells"));
-    if (weighting != "cells" && weighting != "volume")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry weighting: cells or volume, got " << weighting
-            << exit(FatalIOError);
-    }
-    volumeWeighting_ = (weighting == "volume");
+    volumeWeighting_ = dictionaryTools::readChoice
+    (
+        dict, "weighting", "volume", "cells", "cells"
+    );
 
     solid_ = solidRuleNames.getOrDefault("solid", dict, solidRule::weight);
     solidThreshold_ = dict.getOrDefault<scalar>("solidThreshold", 0.5);

@@ -4,6 +4,7 @@
 
 #include "blockScales.H"
 #include "uniformDimensionedFields.H"
+#include "dictionaryTools.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -35,29 +36,13 @@ void Foam::functionObjects::blockScales::read(const dictionary& dict)
     }
     referenceBlock_ = dict.getOrDefault<label>("referenceBlock", 0);
 
-    auto readScale = [&dict](const word& key) -> scalar
-    {
-        if (!dict.found(key))
-        {
-            return -1;
-        }
-        ITstream& is = dict.lookup(key);
-        token t(is);
-        if (t.isWord() && t.wordToken() == "automatic")
-        {
-            return -1;
-        }
-        if (t.isNumber() && t.number() > 0)
-        {
-            return t.number();
-        }
-        FatalIOErrorInFunction(dict)
-            << "Entry " << key << ": a positive number or 'automatic', got "
-            << t.info() << exit(FatalIOError);
-        return -1;
-    };
-    givenL_ = readScale("lengthScale");
-    givenU_ = readScale("velocityScale");
+    givenL_ = -1;
+    givenU_ = -1;
+    dictionaryTools::readNumberOrAutomatic(dict, "lengthScale", givenL_, true);
+    dictionaryTools::readNumberOrAutomatic
+    (
+        dict, "velocityScale", givenU_, true
+    );
 }
 
 

@@ -15,21 +15,13 @@ import glob
 import os
 import sys
 import numpy as np
-from foamAscii import read_internal_field, read_table
+from regressionTools import read_internal_field, read_table, check, \
+    report, failures
 
 NX, NY, DX, DEPTH = 24, 16, 1.0 / 16, 0.0625
 N = NX * NY
 V = DX * DX * DEPTH
 TOL = 1e-10            # relative, round-off of 17-digit ASCII fields
-failures = []
-
-
-def check(what, value, lo, hi):
-    ok = lo <= value <= hi
-    print('%-58s %-4s %.6g (allowed %.3g .. %.3g)'
-          % (what, 'ok' if ok else 'FAIL', value, lo, hi))
-    if not ok:
-        failures.append(what)
 
 
 def strain(U):
@@ -188,11 +180,7 @@ def main(case):
         check('cellZone max|S| rel. error',
               rows[-1, 3] / magS[zone].max() - 1, -TOL, TOL)
 
-    if failures:
-        print('FAILED: %d checks: %s' % (len(failures), ', '.join(failures)))
-        return 1
-    print('all checks passed')
-    return 0
+    return report('checks')
 
 
 if __name__ == '__main__':

@@ -10,17 +10,10 @@ import numpy as np
 
 case, tools = sys.argv[1], sys.argv[2]
 sys.path.insert(0, tools)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plotBlockSettling as pbs     # noqa: E402
+from regressionTools import check, report     # noqa: E402
 
-failures = []
-
-
-def check(what, value, lo, hi):
-    ok = lo <= value <= hi
-    print('%-58s %-4s %.6g (allowed %.3g .. %.3g)'
-          % (what, 'ok' if ok else 'FAIL', value, lo, hi))
-    if not ok:
-        failures.append(what)
 
 
 # Sinusoid of amplitude a at f0 plus a mean: PSD peak at f0, and the
@@ -46,7 +39,4 @@ for name in ('spectrum', 'pksgs', 'nearbed'):
     size = os.path.getsize(path) if os.path.isfile(path) else 0
     check(name + '.png size [bytes]', size, 10000, 1e7)
 
-if failures:
-    print('FAILED: %d checks: %s' % (len(failures), ', '.join(failures)))
-    sys.exit(1)
-print('all plot checks passed')
+sys.exit(report('plot checks'))

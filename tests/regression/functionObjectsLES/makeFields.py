@@ -3,7 +3,7 @@ post-processing pass, a solid fraction field (a disc, with partly covered
 cells at its edge), on the 24 x 16 mesh of the case."""
 import sys
 import numpy as np
-from foamAscii import write_field
+from regressionTools import write_field
 
 NX, NY, DX = 24, 16, 1.0 / 16
 

@@ -1,5 +1,7 @@
-"""Minimal readers for the ASCII OpenFOAM files this check uses (fields with
-a nonuniform or uniform internalField; postProcessing tables)."""
+"""Helpers of this regression check: minimal readers for the ASCII OpenFOAM
+files it uses (fields with a nonuniform or uniform internalField;
+postProcessing tables) and the check/report of a number against its allowed
+range."""
 import re
 import numpy as np
 
@@ -67,3 +69,24 @@ def write_field(path, name, cls, dims, values, boundary):
             else:
                 f.write('%.17g\n' % v)
         f.write(');\nboundaryField\n{\n%s\n}\n' % boundary)
+
+
+failures = []
+
+
+def check(what, value, lo, hi):
+    """Print a check and its allowed range; remember failures."""
+    ok = lo <= value <= hi
+    print('%-58s %-4s %.6g (allowed %.3g .. %.3g)'
+          % (what, 'ok' if ok else 'FAIL', value, lo, hi))
+    if not ok:
+        failures.append(what)
+
+
+def report(what):
+    """Exit status 0 when every check passed."""
+    if failures:
+        print('FAILED: %d checks: %s' % (len(failures), ', '.join(failures)))
+        return 1
+    print('all %s passed' % what)
+    return 0

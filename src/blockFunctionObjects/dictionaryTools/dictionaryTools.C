@@ -1,0 +1,61 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling project: library blockFunctionObjects
+\*---------------------------------------------------------------------------*/
+
+#include "dictionaryTools.H"
+#include "token.H"
+#include "ITstream.H"
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+bool Foam::dictionaryTools::readNumberOrAutomatic
+(
+    const dictionary& dict,
+    const word& key,
+    scalar& value,
+    const bool positive
+)
+{
+    if (!dict.found(key))
+    {
+        return true;
+    }
+    ITstream& is = dict.lookup(key);
+    token t(is);
+    if (t.isWord() && t.wordToken() == "automatic")
+    {
+        return true;
+    }
+    if (t.isNumber() && (!positive || t.number() > 0))
+    {
+        value = t.number();
+        return false;
+    }
+    FatalIOErrorInFunction(dict)
+        << "Entry " << key << ": expected a" << (positive ? " positive" : "")
+        << " number or 'automatic', got " << t.info() << exit(FatalIOError);
+    return true;
+}
+
+
+bool Foam::dictionaryTools::readChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const word& first,
+    const word& second,
+    const word& deflt
+)
+{
+    const word w(dict.getOrDefault<word>(key, deflt));
+    if (w != first && w != second)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry " << key << ": " << first << " or " << second
+            << ", got " << w << exit(FatalIOError);
+    }
+    return w == first;
+}
+
+
+// ************************************************************************* //
