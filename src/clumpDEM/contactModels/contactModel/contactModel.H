@@ -1,0 +1,135 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    Abstract contact law between two elements (or an element and a wall),
+    selected at run time by name (settings::contactModel) from a table that
+    each law fills from its own folder (as OpenFOAM's run-time selection).
+
+    A law supplies, for a contact with overlap delta > 0, normal approach
+    speed vn (> 0 closing), tangential relative velocity vt and tangential
+    spring xi (history of the contact):
+        Fn >= 0 (no tension: the normal force is clipped at zero) and Ft,
+    with the Coulomb slider |Ft| <= mu Fn (when the trial force exceeds it,
+    Ft = mu Fn t and the spring is truncated to xi = -(Ft + ct vt)/kt).
+
+    The restitution given in the materials is the REAL restitution of the
+    no-tension contact: each law maps it to its dimensionless damping by
+    inverting its own no-tension relation e(damping) numerically.
+
+Usage
+    std::unique_ptr<contactModel> m = contactModel::New("hertzMindlin", s);
+
+    Available: linearSpringDashpot, hertzMindlin (contactModel::names()).
+\*---------------------------------------------------------------------------*/
+
+#ifndef clumpDEMContactModel_H
+#define clumpDEMContactModel_H
+
+#include "clumpDEMTypes.H"
+#include "settings.H"
+#include "material.H"
+#include <functional>
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace clumpDEM
+{
+
+//- Coefficients of one contact (meaning depends on the law); mu: friction
+struct contactCoeffs
+{
+    double kn, cn, kt, ct, mu;
+};
+
+class contactModel
+{
+protected:
+
+    const settings& settings_;
+
+    //- Tangential spring update and Coulomb slider shared by the laws:
+    //  rotate xi into the tangent plane (normal n, magnitude kept), add vt h,
+    //  trial Ft = -kt xi - ct vt, slide if |Ft| > mu Fn
+    static vector tangential
+    (
+        const vector& n, const vector& vt, vector& xi, double h,
+        double kt, double ct, double mu, double Fn
+    );
+
+    //- Restitution of the no-tension 1D contact
+    //  X'' = -X^p - g X^q X', X(0) = 0, X'(0) = 1, integrated by RK4 with
+    //  the end (X = 0 or force = 0) located by interpolation
+    static double integratedRestitution(double p, double q, double g);
+
+    //- Damping giving restitution e by bisection of a monotone e(damping)
+    //- Damping in [0, gMax] giving restitution e, by bisection of the
+    //  monotone decreasing eOf(damping); throws inputError if out of reach
+    static double invert
+    (
+        const std::function<double(double)>& eOf, double e, double gMax
+    );
+
+public:
+
+    typedef std::unique_ptr<contactModel> (*constructor)(const settings&);
+
+    //- Name -> constructor table
+    static std::map<std::string, constructor>& table();
+
+    //- Registers a law in the table (one static object per law)
+    struct adder
+    {
+        adder(const std::string& name, constructor ctor)
+        {
+            table()[name] = ctor;
+        }
+    };
+
+    explicit contactModel(const settings& s) : settings_(s) {}
+    virtual ~contactModel() = default;
+
+    //- Select by name; throws inputError listing the valid names
+    static std::unique_ptr<contactModel> New(const settings& s);
+
+    static std::vector<std::string> names();
+
+    virtual std::string type() const = 0;
+
+    //- Dimensionless damping giving the real restitution e
+    virtual double dampingFor(double e) const = 0;
+
+    //- Real restitution of the no-tension contact with that damping
+    virtual double restitutionFor(double damping) const = 0;
+
+    //- Coefficients of a contact with effective radius and mass
+    virtual contactCoeffs coeffs
+    (
+        const materialPair& mp, double Rstar, double mstar
+    ) const = 0;
+
+    //- Normal force magnitude (>= 0) and tangential force; updates xi
+    virtual void force
+    (
+        const contactCoeffs& c, double delta, double vn, const vector& n,
+        const vector& vt, vector& xi, double h, double& Fn, vector& Ft
+    ) const = 0;
+
+    //- Elastic energy stored in the contact
+    virtual double energy
+    (
+        const contactCoeffs& c, double delta, const vector& xi
+    ) const = 0;
+
+    //- Normal stiffness dF/d(delta) at the largest overlap of an impact at
+    //  closing speed v, for the stable step (mass mstarStiff in the spring)
+    virtual double maxStiffness
+    (
+        const materialPair& mp, double Rstar, double mstarStiff, double v
+    ) const = 0;
+};
+
+} // End namespace clumpDEM
+
+#endif

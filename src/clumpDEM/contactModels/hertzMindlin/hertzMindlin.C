@@ -1,0 +1,83 @@
+#include "hertzMindlin.H"
+#include <cmath>
+#include <map>
+
+namespace
+{
+    clumpDEM::contactModel::adder addHertz
+    (
+        "hertzMindlin",
+        [](const clumpDEM::settings& s) -> std::unique_ptr<clumpDEM::contactModel>
+        {
+            return std::make_unique<clumpDEM::hertzMindlin>(s);
+        }
+    );
+}
+
+
+double clumpDEM::hertzMindlin::restitution(double gamma)
+{
+    return integratedRestitution(1.5, 0.25, std::sqrt(1.5)*gamma);
+}
+
+
+double clumpDEM::hertzMindlin::dampingFor(double e) const
+{
+    static std::map<double, double> cache;
+    auto it = cache.find(e);
+    if (it != cache.end()) return it->second;
+    return cache[e] = invert(restitution, e, 50);
+}
+
+
+clumpDEM::contactCoeffs clumpDEM::hertzMindlin::coeffs
+(
+    const materialPair& mp, double Rstar, double mstar
+) const
+{
+    // Fn = kn delta^1.5 + cn delta^0.25 vn, St = kt delta^0.5,
+    // tangential damping ct delta^0.25
+    contactCoeffs c;
+    const double sR = std::sqrt(Rstar);
+    c.kn = 4.0/3.0*mp.Estar*sR;
+    c.kt = 8*mp.Gstar*sR;
+    c.cn = mp.damping*std::sqrt(mstar*2*mp.Estar*sR);
+    c.ct = mp.damping*std::sqrt(mstar*c.kt);
+    c.mu = mp.friction;
+    return c;
+}
+
+
+void clumpDEM::hertzMindlin::force
+(
+    const contactCoeffs& c, double delta, double vn, const vector& n,
+    const vector& vt, vector& xi, double h, double& Fn, vector& Ft
+) const
+{
+    const double s = std::sqrt(delta), q = std::sqrt(s);
+    Fn = c.kn*delta*s + c.cn*q*vn;
+    if (Fn < 0) Fn = 0;
+    Ft = tangential(n, vt, xi, h, c.kt*s, c.ct*q, c.mu, Fn);
+}
+
+
+double clumpDEM::hertzMindlin::energy
+(
+    const contactCoeffs& c, double delta, const vector& xi
+) const
+{
+    return 0.4*c.kn*delta*delta*std::sqrt(delta)
+      + 0.5*c.kt*std::sqrt(delta)*xi.squaredNorm();
+}
+
+
+double clumpDEM::hertzMindlin::maxStiffness
+(
+    const materialPair& mp, double Rstar, double mstarStiff, double v
+) const
+{
+    const double sR = std::sqrt(Rstar);
+    const double dMax =
+        std::pow(15*mstarStiff*v*v/(16*mp.Estar*sR), 0.4);
+    return 2*mp.Estar*sR*std::sqrt(dMax);
+}

@@ -1,0 +1,180 @@
+#include "shape.H"
+#include "unionIntegrator.H"
+#include <cmath>
+
+clumpDEM::shape::shape
+(
+    const std::string& name,
+    std::vector<element> elements,
+    int nDim,
+    double depth
+)
+:
+    name_(name),
+    elements_(std::move(elements)),
+    nDim_(nDim),
+    depth_(depth)
+{
+    if (nDim_ != 2 && nDim_ != 3)
+    {
+        throw inputError
+        (
+            "shape " + name_ + ": nDim " + std::to_string(nDim_)
+          + " must be 2 or 3"
+        );
+    }
+    if (!(depth_ > 0))
+    {
+        throw inputError("shape " + name_ + ": depth must be > 0");
+    }
+    if (elements_.empty())
+    {
+        throw inputError("shape " + name_ + " has no elements");
+    }
+    for (size_t i = 0; i < elements_.size(); ++i)
+    {
+        const element& e = elements_[i];
+        if (!(e.radius > 0))
+        {
+            throw inputError
+            (
+                "shape " + name_ + ": element " + std::to_string(i)
+              + " has radius " + std::to_string(e.radius) + " (must be > 0)"
+            );
+        }
+        if (!e.offset.allFinite())
+        {
+            throw inputError
+            (
+                "shape " + name_ + ": element " + std::to_string(i)
+              + " has a non-finite offset"
+            );
+        }
+        if (nDim_ == 2 && e.offset.z() != 0)
+        {
+            throw inputError
+            (
+                "shape " + name_ + ": element " + std::to_string(i)
+              + " has z offset " + std::to_string(e.offset.z())
+              + " in 2D (must be 0)"
+            );
+        }
+    }
+
+    const unionIntegrator::moments m =
+        nDim_ == 2
+      ? unionIntegrator::discs(elements_)
+      : unionIntegrator::spheres(elements_);
+
+    const double V = m[0];
+    const vector c(m[1]/V, m[2]/V, m[3]/V);
+
+    // Second moments about the centre of mass
+    double xx = m[4] - V*c.x()*c.x();
+    double yy = m[5] - V*c.y()*c.y();
+    double zz = m[6] - V*c.z()*c.z();
+    double xy = m[7] - V*c.x()*c.y();
+    double xz = m[8] - V*c.x()*c.z();
+    double yz = m[9] - V*c.y()*c.z();
+
+    if (nDim_ == 2)
+    {
+        // Slab of thickness depth: per unit area int z^2 = depth^2/12
+        const double D = depth_;
+        volume_ = V*D;
+        xx *= D;  yy *= D;  xy *= D;
+        zz = V*D*D*D/12;
+        xz = 0;  yz = 0;
+    }
+    else
+    {
+        volume_ = V;
+    }
+
+    inertia_ <<
+        yy + zz, -xy, -xz,
+        -xy, xx + zz, -yz,
+        -xz, -yz, xx + yy;
+
+    originalCentre_ = nDim_ == 2 ? vector(c.x(), c.y(), 0) : c;
+    boundingRadius_ = 0;
+    minRadius_ = elements_[0].radius;
+    for (element& e : elements_)
+    {
+        e.offset -= originalCentre_;
+        boundingRadius_ = std::max(boundingRadius_, e.offset.norm() + e.radius);
+        minRadius_ = std::min(minRadius_, e.radius);
+    }
+}
+
+
+clumpDEM::shape clumpDEM::shape::named
+(
+    const std::string& kind,
+    double radius,
+    double spacing,
+    int n,
+    const std::string& name,
+    int nDim,
+    double depth
+)
+{
+    if (!(radius > 0))
+    {
+        throw inputError
+        (
+            "shape " + name + ": radius " + std::to_string(radius)
+          + " must be > 0"
+        );
+    }
+    const double s = spacing > 0 ? spacing : 2*radius;
+    std::vector<element> els;
+    if (kind == "plate")
+    {
+        if (n < 1)
+        {
+            throw inputError
+            (
+                "shape " + name + ": plate of " + std::to_string(n)
+              + " elements (a block with no elements)"
+            );
+        }
+        for (int i = 0; i < n; ++i)
+        {
+            els.push_back({vector(i*s, 0, 0), radius});
+        }
+    }
+    else if (kind == "square2x2" || kind == "square")
+    {
+        for (int j = 0; j < 2; ++j)
+        {
+            for (int i = 0; i < 2; ++i)
+            {
+                els.push_back({vector(i*s, j*s, 0), radius});
+            }
+        }
+    }
+    else if (kind == "triangle")
+    {
+        els.push_back({vector(0, 0, 0), radius});
+        els.push_back({vector(s, 0, 0), radius});
+        els.push_back({vector(0.5*s, 0.5*std::sqrt(3.0)*s, 0), radius});
+    }
+    else if (kind == "cross")
+    {
+        els.push_back({vector(0, 0, 0), radius});
+        els.push_back({vector(s, 0, 0), radius});
+        els.push_back({vector(-s, 0, 0), radius});
+        els.push_back({vector(0, s, 0), radius});
+        els.push_back({vector(0, -s, 0), radius});
+    }
+    else
+    {
+        throw inputError
+        (
+            "shape " + name + ": unknown kind " + kind
+          + "; valid: plate square2x2 triangle cross"
+        );
+    }
+    return shape(name, els, nDim, depth);
+}

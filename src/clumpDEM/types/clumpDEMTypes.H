@@ -1,0 +1,60 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core (plain C++17 + Eigen, no OpenFOAM)
+-------------------------------------------------------------------------------
+Description
+    Basic types of the clumpDEM core: vector, quaternion, tensor (Eigen), the
+    exception clumpDEM::inputError (thrown on bad input; what() names the
+    block/element/entry concerned), and the element of a shape.
+
+    2D (settings::nDim == 2): vectors keep z constant (the mid-plane),
+    rotations are about z only.
+\*---------------------------------------------------------------------------*/
+
+#ifndef clumpDEMTypes_H
+#define clumpDEMTypes_H
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
+
+namespace clumpDEM
+{
+
+typedef Eigen::Vector3d    vector;
+typedef Eigen::Quaterniond quaternion;
+typedef Eigen::Matrix3d    tensor;
+
+//- Thrown on bad input; what() names the block/element/entry concerned
+class inputError
+:
+    public std::runtime_error
+{
+public:
+    explicit inputError(const std::string& msg)
+    :
+        std::runtime_error(msg)
+    {}
+};
+
+//- One disc (2D) or sphere (3D) of a shape, in the shape's frame
+struct element
+{
+    vector offset;
+    double radius;
+};
+
+//- Planar wall: point on the plane and the unit normal INTO the domain.
+//  materialI < 0 (default): a rigid wall (infinite modulus) that takes the
+//  element's own friction and restitution; >= 0: a world material index.
+struct wall
+{
+    std::string name;
+    vector point;
+    vector normal;
+    int materialI = -1;
+};
+
+} // End namespace clumpDEM
+
+#endif

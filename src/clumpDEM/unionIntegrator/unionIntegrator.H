@@ -1,0 +1,52 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    Volume, first and second moments of the UNION of discs (2D) or spheres
+    (3D), overlaps counted once.
+
+    2D: at each height y the union of the discs' chords is a set of disjoint
+    x intervals, merged exactly; its length and x, x^2 moments are exact.
+    The y integral is split at every disc top/bottom and every height where
+    two circles cross, and on each piece y = (a+b)/2 - (b-a)/2 cos t turns the
+    square-root ends into smooth integrands; Gauss-Legendre in t with the
+    order doubled until the result changes by less than the tolerance.
+    3D: the same in z over the 2D union of the slices' discs, split at
+    sphere poles and at the z-extent of every pairwise intersection circle.
+
+    moments: [0] = V, [1..3] = int x, y, z, [4..9] = int xx, yy, zz, xy, xz, yz
+    (2D: per unit depth, z terms zero).
+\*---------------------------------------------------------------------------*/
+
+#ifndef clumpDEMUnionIntegrator_H
+#define clumpDEMUnionIntegrator_H
+
+#include "clumpDEMTypes.H"
+#include <array>
+#include <vector>
+
+namespace clumpDEM
+{
+
+class unionIntegrator
+{
+public:
+
+    typedef std::array<double, 10> moments;
+
+    //- Moments of the union of discs (centres' z ignored)
+    static moments discs
+    (
+        const std::vector<element>& els, double relTol = 1e-13
+    );
+
+    //- Moments of the union of spheres
+    static moments spheres
+    (
+        const std::vector<element>& els, double relTol = 1e-10
+    );
+};
+
+} // End namespace clumpDEM
+
+#endif

@@ -1,0 +1,596 @@
+#include "world.H"
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace
+{
+    const double pi = 3.14159265358979323846;
+
+    std::string str(const clumpDEM::vector& v)
+    {
+        std::ostringstream os;
+        os.precision(8);
+        os << '(' << v.x() << ' ' << v.y() << ' ' << v.z() << ')';
+        return os.str();
+    }
+}
+
+
+clumpDEM::world::world(const settings& s)
+:
+    settings_(s),
+    warn_([](const std::string& m){ std::cerr << "clumpDEM warning: " << m << '\n'; })
+{
+    settings_.validate();
+    model_ = contactModel::New(settings_);
+}
+
+
+clumpDEM::world::~world() = default;
+
+
+void clumpDEM::world::checkIndex(int b) const
+{
+    if (b < 0 || b >= nBlocks())
+    {
+        throw inputError("block index " + std::to_string(b) + " out of range");
+    }
+}
+
+
+int clumpDEM::world::addMaterial(const material& m)
+{
+    m.validate();
+    for (const material& o : materials_)
+    {
+        if (o.name == m.name)
+        {
+            throw inputError("material " + m.name + " given twice");
+        }
+    }
+    materials_.push_back(m);
+    updatePairs();
+    return nMaterials() - 1;
+}
+
+
+int clumpDEM::world::addShape(const shape& s)
+{
+    if (s.nDim() != settings_.nDim || s.depth() != settings_.depth)
+    {
+        // Union properties are per dimension and depth: recompute them
+        shapes_.push_back(shape(s.name(), s.elements(), settings_.nDim, settings_.depth));
+    }
+    else
+    {
+        shapes_.push_back(s);
+    }
+    return nShapes() - 1;
+}
+
+
+void clumpDEM::world::addWall(const wall& w)
+{
+    const double nn = w.normal.norm();
+    if (!(nn > 0) || !w.point.allFinite() || !w.normal.allFinite())
+    {
+        throw inputError("wall " + w.name + ": normal " + str(w.normal) + " is not a valid direction");
+    }
+    if (settings_.nDim == 2 && std::abs(w.normal.z()) > 1e-12*nn)
+    {
+        throw inputError
+        (
+            "wall " + w.name + ": normal " + str(w.normal)
+          + " has a z component in 2D"
+        );
+    }
+    if (w.materialI >= nMaterials())
+    {
+        throw inputError("wall " + w.name + ": material index " + std::to_string(w.materialI) + " out of range");
+    }
+    wall wn = w;
+    wn.normal /= nn;
+    if (settings_.nDim == 2) wn.normal.z() = 0;
+    walls_.push_back(wn);
+    updatePairs();
+}
+
+
+void clumpDEM::world::updatePairs()
+{
+    const int nm = nMaterials(), nw = int(walls_.size());
+    const double sc = settings_.youngsModulusScale;
+    pairs_.resize(nm*nm);
+    for (int a = 0; a < nm; ++a)
+    {
+        for (int b = 0; b < nm; ++b)
+        {
+            materialPair p = materialPair::combine(materials_[a], materials_[b], sc);
+            p.damping = model_->dampingFor(p.restitution);
+            pairs_[a*nm + b] = p;
+        }
+    }
+    wallPairs_.resize(nm*nw);
+    for (int a = 0; a < nm; ++a)
+    {
+        for (int w = 0; w < nw; ++w)
+        {
+            const int wm = walls_[w].materialI;
+            materialPair p =
+                wm < 0
+              ? materialPair::rigidWall(materials_[a], sc)
+              : materialPair::combine(materials_[a], materials_[wm], sc);
+            p.damping = model_->dampingFor(p.restitution);
+            wallPairs_[a*nw + w] = p;
+        }
+    }
+    updateExtremes();
+}
+
+
+const clumpDEM::materialPair& clumpDEM::world::pairOf(int a, int b) const
+{
+    return pairs_[a*nMaterials() + b];
+}
+
+
+const clumpDEM::materialPair& clumpDEM::world::wallPairOf(int a, int w) const
+{
+    return wallPairs_[a*int(walls_.size()) + w];
+}
+
+
+int clumpDEM::world::addBlock
+(
+    int shapeI, int materialI, const vector& x, const quaternion& q,
+    const vector& v, const vector& omega
+)
+{
+    const std::string name = "block " + std::to_string(nBlocks());
+    if (shapeI < 0 || shapeI >= nShapes())
+    {
+        throw inputError(name + ": shape index " + std::to_string(shapeI) + " out of range");
+    }
+    if (materialI < 0 || materialI >= nMaterials())
+    {
+        throw inputError(name + ": material index " + std::to_string(materialI) + " out of range");
+    }
+    if (!x.allFinite() || !v.allFinite() || !omega.allFinite() || !q.coeffs().allFinite() || q.norm() == 0)
+    {
+        throw inputError(name + ": non-finite position, velocity or orientation");
+    }
+    const bool twoD = settings_.nDim == 2;
+    if (twoD)
+    {
+        if (q.x() != 0 || q.y() != 0)
+        {
+            throw inputError(name + ": orientation is not a rotation about z (2D)");
+        }
+        if (v.z() != 0 || omega.x() != 0 || omega.y() != 0)
+        {
+            throw inputError(name + ": velocity " + str(v) + " / angular velocity " + str(omega) + " leave the x-y plane (2D)");
+        }
+        if (nBlocks() > 0 && x.z() != blocks_[0].x.z())
+        {
+            throw inputError(name + ": z = " + std::to_string(x.z()) + " differs from block 0's mid-plane z (2D)");
+        }
+    }
+
+    const shape& s = shapes_[shapeI];
+    const material& m = materials_[materialI];
+    block b;
+    b.shapeI = shapeI;
+    b.materialI = materialI;
+    b.x = x;
+    b.v = v;
+    b.omega = omega;
+    b.q = q.normalized();
+    b.angle = twoD ? 2*std::atan2(b.q.z(), b.q.w()) : 0;
+    if (twoD) b.q = quaternion(Eigen::AngleAxisd(b.angle, vector::UnitZ()));
+    b.mass = m.density*s.volume();
+    b.inertiaBody = m.density*s.inertiaPerDensity();
+    blocks_.push_back(b);
+
+    const int bi = nBlocks() - 1;
+    blockStart_.resize(bi + 2);
+    blockStart_[bi] = nElements();
+    for (const element& e : s.elements())
+    {
+        elBlock_.push_back(bi);
+        elRadius_.push_back(e.radius);
+        elOffset_.push_back(e.offset);
+        elPos_.push_back(b.x + b.q.toRotationMatrix()*e.offset);
+        maxRadius_ = std::max(maxRadius_, e.radius);
+    }
+    blockStart_[bi + 1] = nElements();
+
+    rot_.push_back(b.q.toRotationMatrix());
+    if (twoD)
+    {
+        tensor inv = tensor::Zero();
+        inv(2, 2) = 1/b.inertiaBody(2, 2);
+        invIBody_.push_back(inv);
+    }
+    else
+    {
+        invIBody_.push_back(b.inertiaBody.inverse());
+    }
+
+    // Smallest effective mass at a contact on this clump:
+    // 1/(1/m + (r x n).I^-1 (r x n)) >= 1/(1/m + r^2/lambda_min(I))
+    const double lambda =
+        twoD
+      ? b.inertiaBody(2, 2)
+      : Eigen::SelfAdjointEigenSolver<tensor>(b.inertiaBody).eigenvalues()(0);
+    const double r = s.boundingRadius();
+    effMass_.push_back(1/(1/b.mass + r*r/lambda));
+
+    force_.push_back(vector::Zero());
+    torque_.push_back(vector::Zero());
+    fSum_.push_back(vector::Zero());
+    tSum_.push_back(vector::Zero());
+    lastX_.push_back(b.x);
+    lastQ_.push_back(b.q);
+    cStart_.assign(nElements() + 1, 0);
+    contacts_.clear();
+    forcesValid_ = false;
+    updateExtremes();
+    return bi;
+}
+
+
+void clumpDEM::world::updateExtremes()
+{
+    rMax_ = maxRadius_;
+    mMax_ = 0;
+    mEffMin_ = std::numeric_limits<double>::infinity();
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        if (blocks_[b].fixed) continue;
+        mMax_ = std::max(mMax_, blocks_[b].mass);
+        mEffMin_ = std::min(mEffMin_, effMass_[b]);
+    }
+    EbbMax_ = 0;
+    for (const materialPair& p : pairs_) EbbMax_ = std::max(EbbMax_, p.Estar);
+    EwMax_ = 0;
+    for (const materialPair& p : wallPairs_) EwMax_ = std::max(EwMax_, p.Estar);
+}
+
+
+void clumpDEM::world::check() const
+{
+    const double tol = settings_.overlapTolerance;
+    // Elements against walls
+    for (int i = 0; i < nElements(); ++i)
+    {
+        const int b = elBlock_[i];
+        const vector p = elementCentre(b, i - blockStart_[b]);
+        for (const wall& w : walls_)
+        {
+            const double d = (p - w.point).dot(w.normal);
+            if (d < 0 || elRadius_[i] - d > tol*elRadius_[i])
+            {
+                throw inputError
+                (
+                    "block " + std::to_string(b) + " element "
+                  + std::to_string(i - blockStart_[b]) + " (centre " + str(p)
+                  + ", radius " + std::to_string(elRadius_[i])
+                  + ") is outside wall " + w.name + " (distance "
+                  + std::to_string(d) + " from the plane)"
+                );
+            }
+        }
+    }
+    // Elements of different blocks (cell list, O(N))
+    std::vector<vector> pts(nElements());
+    for (int i = 0; i < nElements(); ++i)
+    {
+        const int b = elBlock_[i];
+        pts[i] = elementCentre(b, i - blockStart_[b]);
+    }
+    cellList cl;
+    cl.build(pts, 2*maxRadius_, settings_.nDim);
+    const int nz = settings_.nDim == 3 ? 1 : 0;
+    for (int i = 0; i < nElements(); ++i)
+    {
+        int ci, cj, ck;
+        cl.ijk(cl.cellOf(i), ci, cj, ck);
+        for (int dk = -nz; dk <= nz; ++dk)
+        for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di)
+        {
+            const int a = ci + di, bb = cj + dj, c = ck + dk;
+            if (a < 0 || bb < 0 || c < 0 || a >= cl.nx() || bb >= cl.ny() || c >= cl.nz()) continue;
+            const int cell = cl.index(a, bb, c);
+            for (int k = cl.start(cell); k < cl.start(cell + 1); ++k)
+            {
+                const int j = cl.items()[k];
+                if (j <= i || elBlock_[j] == elBlock_[i]) continue;
+                const double dist = (pts[j] - pts[i]).norm();
+                const double delta = elRadius_[i] + elRadius_[j] - dist;
+                if (delta > tol*std::min(elRadius_[i], elRadius_[j]))
+                {
+                    const int bi = elBlock_[i], bj = elBlock_[j];
+                    throw inputError
+                    (
+                        "blocks " + std::to_string(bi) + " and "
+                      + std::to_string(bj) + " overlap at the start: element "
+                      + std::to_string(i - blockStart_[bi]) + " of block "
+                      + std::to_string(bi) + " and element "
+                      + std::to_string(j - blockStart_[bj]) + " of block "
+                      + std::to_string(bj) + " by " + std::to_string(delta)
+                      + " (allowed " + std::to_string(tol) + " x radius)"
+                    );
+                }
+            }
+        }
+    }
+}
+
+
+clumpDEM::vector clumpDEM::world::elementCentre(int b, int e) const
+{
+    const block& k = blocks_[b];
+    return k.x + k.q.toRotationMatrix()*elOffset_[blockStart_[b] + e];
+}
+
+
+clumpDEM::vector clumpDEM::world::velocityAt(int b, const vector& p) const
+{
+    const block& k = blocks_[b];
+    return k.v + k.omega.cross(p - k.x);
+}
+
+
+void clumpDEM::world::setExternal(int b, const vector& F, const vector& T)
+{
+    checkIndex(b);
+    blocks_[b].fExt = F;
+    blocks_[b].tExt = T;
+    if (settings_.nDim == 2)
+    {
+        blocks_[b].fExt.z() = 0;
+        blocks_[b].tExt.x() = 0;
+        blocks_[b].tExt.y() = 0;
+    }
+}
+
+
+double clumpDEM::world::massStar(int bi, int bj) const
+{
+    const double mi = blocks_[bi].mass;
+    if (bj < 0 || blocks_[bj].fixed) return mi;
+    const double mj = blocks_[bj].mass;
+    if (blocks_[bi].fixed) return mj;
+    return mi*mj/(mi + mj);
+}
+
+
+double clumpDEM::world::stableStep() const
+{
+    if (mMax_ <= 0 || (walls_.empty() && nBlocks() < 2))
+    {
+        return std::numeric_limits<double>::infinity();
+    }
+    double vMax = 0;
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        const block& k = blocks_[b];
+        if (k.fixed) continue;
+        vMax = std::max(vMax, k.v.norm() + k.omega.norm()*shapes_[k.shapeI].boundingRadius());
+    }
+    const double v = std::max(settings_.referenceVelocity, 2*vMax);
+
+    // Stiffest spring (largest R*, m* in the Hertz matching, E*) against the
+    // smallest effective mass
+    double tMin = std::numeric_limits<double>::infinity();
+    materialPair mp{};
+    if (nBlocks() > 1 && EbbMax_ > 0)
+    {
+        mp.Estar = EbbMax_;
+        const double k = model_->maxStiffness(mp, 0.5*rMax_, 0.5*mMax_, v);
+        tMin = std::min(tMin, pi*std::sqrt(0.5*mEffMin_/k));
+    }
+    if (!walls_.empty() && EwMax_ > 0)
+    {
+        mp.Estar = EwMax_;
+        const double k = model_->maxStiffness(mp, rMax_, mMax_, v);
+        tMin = std::min(tMin, pi*std::sqrt(mEffMin_/k));
+    }
+    return settings_.stepFraction*tMin;
+}
+
+
+clumpDEM::tensor clumpDEM::world::invInertiaWorld
+(
+    int b, const quaternion& q
+) const
+{
+    const tensor R = q.toRotationMatrix();
+    return R*invIBody_[b]*R.transpose();
+}
+
+
+void clumpDEM::world::syncOrientation()
+{
+    // Positions/orientations changed through blockAt(): follow them
+    bool changed = false;
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        block& k = blocks_[b];
+        if (k.x != lastX_[b] || !(k.q.coeffs() == lastQ_[b].coeffs()))
+        {
+            changed = true;
+            if (settings_.nDim == 2)
+            {
+                k.q.normalize();
+                k.angle = 2*std::atan2(k.q.z(), k.q.w());
+                k.q = quaternion(Eigen::AngleAxisd(k.angle, vector::UnitZ()));
+            }
+            else
+            {
+                k.q.normalize();
+            }
+            lastX_[b] = k.x;
+            lastQ_[b] = k.q;
+        }
+    }
+    if (changed) forcesValid_ = false;
+}
+
+
+void clumpDEM::world::advance(double dt)
+{
+    if (!(dt > 0))
+    {
+        if (dt == 0) return;
+        throw inputError("advance: time step " + std::to_string(dt) + " must be > 0");
+    }
+    syncOrientation();
+    updateExtremes();
+
+    const double hStable = stableStep();
+    double h0 = hStable;
+    if (settings_.fixedStep > 0)
+    {
+        h0 = settings_.fixedStep;
+        if (h0 > hStable && !warnedFixedStep_)
+        {
+            warnedFixedStep_ = true;
+            std::ostringstream os;
+            os << "fixedStep " << h0 << " exceeds the stable step " << hStable
+               << " (stepFraction " << settings_.stepFraction
+               << " of the shortest contact time); the contacts may be inaccurate or unstable";
+            warn_(os.str());
+        }
+    }
+    long long n = std::isfinite(h0) ? static_cast<long long>(std::ceil(dt/h0*(1 - 1e-12))) : 1;
+    if (n < 1) n = 1;
+    const double h = dt/n;
+
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        fSum_[b].setZero();
+        tSum_[b].setZero();
+    }
+    if (!forcesValid_)
+    {
+        computeForces(0);
+        forcesValid_ = true;
+    }
+    for (long long s = 0; s < n; ++s) subStep(h);
+
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        blocks_[b].fContact = fSum_[b]/dt;
+        blocks_[b].tContact = tSum_[b]/dt;
+        lastX_[b] = blocks_[b].x;
+        lastQ_[b] = blocks_[b].q;
+    }
+    time_ += dt;
+    lastSubSteps_ = int(n);
+}
+
+
+void clumpDEM::world::subStep(double h)
+{
+    const bool twoD = settings_.nDim == 2;
+    const double hh = 0.5*h;
+
+    // Kick and drift
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        block& k = blocks_[b];
+        fSum_[b] += hh*force_[b];
+        tSum_[b] += hh*torque_[b];
+        if (k.fixed) continue;
+        const vector F = force_[b] + k.fExt + k.mass*settings_.gravity;
+        const vector T = torque_[b] + k.tExt;
+        k.v += (hh/k.mass)*F;
+        k.x += h*k.v;
+        if (twoD)
+        {
+            k.v.z() = 0;
+            k.omega.z() += hh*T.z()/k.inertiaBody(2, 2);
+            k.angle += h*k.omega.z();
+            k.q = quaternion(Eigen::AngleAxisd(k.angle, vector::UnitZ()));
+        }
+        else
+        {
+            const tensor R = rot_[b];
+            const vector L = R*(k.inertiaBody*(R.transpose()*k.omega)) + hh*T;
+            const vector w0 = invInertiaWorld(b, k.q)*L;
+            const double a0 = w0.norm()*hh;
+            const quaternion qHalf =
+                a0 > 0
+              ? quaternion(Eigen::AngleAxisd(a0, w0.normalized()))*k.q
+              : k.q;
+            const vector wHalf = invInertiaWorld(b, qHalf.normalized())*L;
+            const double a1 = wHalf.norm()*h;
+            if (a1 > 0)
+            {
+                k.q = (quaternion(Eigen::AngleAxisd(a1, wHalf.normalized()))*k.q).normalized();
+            }
+            k.omega = invInertiaWorld(b, k.q)*L;
+        }
+        rot_[b] = k.q.toRotationMatrix();
+    }
+
+    computeForces(h);
+    ++nSubSteps_;
+
+    // Kick
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        block& k = blocks_[b];
+        fSum_[b] += hh*force_[b];
+        tSum_[b] += hh*torque_[b];
+        if (k.fixed) continue;
+        const vector F = force_[b] + k.fExt + k.mass*settings_.gravity;
+        const vector T = torque_[b] + k.tExt;
+        k.v += (hh/k.mass)*F;
+        if (twoD)
+        {
+            k.v.z() = 0;
+            k.omega.z() += hh*T.z()/k.inertiaBody(2, 2);
+        }
+        else
+        {
+            const tensor& R = rot_[b];
+            const vector L = R*(k.inertiaBody*(R.transpose()*k.omega)) + hh*T;
+            k.omega = R*(invIBody_[b]*(R.transpose()*L));
+        }
+    }
+}
+
+
+double clumpDEM::world::kineticEnergy() const
+{
+    double E = 0;
+    for (const block& k : blocks_)
+    {
+        const tensor R = k.q.toRotationMatrix();
+        E += 0.5*k.mass*k.v.squaredNorm()
+           + 0.5*k.omega.dot(R*(k.inertiaBody*(R.transpose()*k.omega)));
+    }
+    return E;
+}
+
+
+double clumpDEM::world::potentialEnergy() const
+{
+    double E = 0;
+    for (const block& k : blocks_) E -= k.mass*settings_.gravity.dot(k.x);
+    return E;
+}
+
+
+double clumpDEM::world::elasticEnergy() const
+{
+    double E = 0;
+    for (const contact& c : contacts_) E += model_->energy(c.c, c.delta, c.xi);
+    return E;
+}

@@ -1,0 +1,237 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    The DEM world: rigid blocks (clumps of discs/spheres), planar walls, a
+    run-time selected contact law, and the time integration.
+
+    Each block moves as ONE rigid body (sum of its elements' contact forces,
+    torques about its centre of mass).  This is the Passively Moving Solid
+    rigidity projection (paper eq. 12-15, mass weighted) done exactly: the
+    elements never leave their rigid positions, so the block's momenta are
+    those the projection would keep, and it stays rigid to round-off.
+
+    Integrator (per sub-step h, velocity Verlet, symplectic):
+        v += h/2 F/m,  L = I_w omega + h/2 T         (kick)
+        x += h v;  rotation over h with L fixed       (drift)
+        contacts -> F, T at the new positions
+        v += h/2 F/m,  omega = I_w^-1 (I_w omega + h/2 T)   (kick)
+    F = contact + fExt + m g, T = contact + tExt.  3D drift: q rotated by
+    omega(q_mid) h, q_mid = q rotated by omega(q) h/2, omega(q) = I_w(q)^-1 L,
+    I_w = R I_body R^T; with L held this is the free rigid body's motion
+    (the gyroscopic term of the body-frame Euler equations) to second order.
+    2D: angle theta += h omega_z, q = rotation about z by theta; z velocity,
+    x/y angular velocity and forces out of the plane are exactly zero.
+
+    advance(dt) takes n = ceil(dt/h0) equal sub-steps (h0 = stableStep() or
+    settings.fixedStep) with fExt/tExt held; fContact/tContact are the mean
+    contact force/torque over them (impulse/dt: the velocity change they
+    gave is dt fContact/m exactly).
+
+    Stable step: stepFraction * pi sqrt(m_eff/k_max) where k_max is the
+    stiffest normal stiffness the law gives for the smallest element radius,
+    the stiffest material pair and impact speed max(referenceVelocity,
+    2 max block speed + omega r), and m_eff is the smallest effective mass at
+    a contact on a clump, 1/(1/m + (r x n).I^-1 (r x n)) bounded below by
+    1/(1/m + r^2/lambda_min(I)) with r = boundingRadius (halved for two
+    blocks).  settings.fixedStep above it gives a warning (once).
+
+    Contacts: element-element of different blocks (not two fixed blocks),
+    element-wall; found with a cell list (O(N)).  Tangential spring per
+    contact, keyed by (element, element) or (element, wall), carried while
+    the contact lasts, dropped when it ends, rotated into the current tangent
+    plane each sub-step.
+
+Usage
+    clumpDEM::settings s;  s.nDim = 2;  s.depth = 0.1;
+    clumpDEM::world w(s);
+    int m = w.addMaterial({"concrete", 2300, 3e10, 0.2, 0.5, 0.5});
+    int k = w.addShape(clumpDEM::shape::named("square2x2", 0.01, 0, 0, "sq", 2, 0.1));
+    w.addWall({"bottom", vector(0,0,0), vector(0,1,0)});
+    int b = w.addBlock(k, m, x, q, v, omega);
+    w.check();                       // throws inputError on overlaps etc.
+    w.setExternal(b, F, T);  w.advance(dt);
+    w.blockAt(b).fContact ...
+\*---------------------------------------------------------------------------*/
+
+#ifndef clumpDEMWorld_H
+#define clumpDEMWorld_H
+
+#include "clumpDEMTypes.H"
+#include "settings.H"
+#include "material.H"
+#include "shape.H"
+#include "contactModel.H"
+#include "cellList.H"
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <vector>
+
+namespace clumpDEM
+{
+
+class world
+{
+public:
+
+    //- Public state of one rigid clump
+    struct block
+    {
+        int shapeI, materialI;
+        vector x, v, omega;         // centre of mass, velocity, ang. velocity
+        quaternion q;               // body -> world
+        double angle = 0;           // 2D: rotation about z (q follows it)
+        double mass;
+        tensor inertiaBody;         // about the centre of mass, body frame
+        vector fExt = vector::Zero(), tExt = vector::Zero(); // held over advance()
+        vector fContact = vector::Zero(), tContact = vector::Zero(); // mean of the
+                                    // last advance() (torque about x)
+        bool fixed = false;         // does not move (keep v, omega zero)
+    };
+
+    //- One contact: element i with element j (j >= 0) or wall -1 - j
+    struct contact
+    {
+        int j;
+        vector xi;                  // tangential spring (history)
+        double delta;               // overlap at the last evaluation
+        contactCoeffs c;
+    };
+
+private:
+
+    settings settings_;
+    std::unique_ptr<contactModel> model_;
+    std::vector<material> materials_;
+    std::vector<shape> shapes_;
+    std::vector<wall> walls_;
+    std::vector<block> blocks_;
+    std::vector<materialPair> pairs_;      // nMat x nMat
+    std::vector<materialPair> wallPairs_;  // nMat x (nWalls)
+
+    // Elements (flat arrays)
+    std::vector<int> elBlock_, blockStart_;
+    std::vector<double> elRadius_;
+    std::vector<vector> elOffset_, elPos_;
+
+    // Per-block work arrays
+    std::vector<tensor> rot_, invIBody_;
+    std::vector<double> effMass_;
+    std::vector<vector> force_, torque_, fSum_, tSum_;
+    std::vector<vector> lastX_;
+    std::vector<quaternion> lastQ_;
+    bool forcesValid_ = false;
+
+    // Extremes for the stable step (updated by addBlock/addMaterial/addWall)
+    double rMax_ = 0, mMax_ = 0, mEffMin_ = 0, EbbMax_ = 0, EwMax_ = 0;
+    void updateExtremes();
+
+    // Contacts in CSR by owner element
+    std::vector<int> cStart_, cStartOld_;
+    std::vector<contact> contacts_, contactsOld_;
+
+    cellList cells_;
+    double maxRadius_ = 0;
+
+    double time_ = 0;
+    int lastSubSteps_ = 0;
+    long long nContactEvaluations_ = 0;
+    long long nSubSteps_ = 0;
+    std::function<void(const std::string&)> warn_;
+    mutable bool warnedFixedStep_ = false;
+
+    void checkIndex(int b) const;
+    void updatePairs();
+    void updateElements();
+    double rStar(double r1, double r2) const { return r1*r2/(r1 + r2); }
+    double massStar(int bi, int bj) const;
+    void computeForces(double h);
+    void contactForce
+    (
+        int bi, int bj, const vector& n, const vector& p, contact& c,
+        double h
+    );
+    contactCoeffs coeffsFor(int i, int j) const;
+    const contact* findOld(int i, int j) const;
+    void subStep(double h);
+    void syncOrientation();
+    tensor invInertiaWorld(int b, const quaternion& q) const;
+
+public:
+
+    explicit world(const settings&);
+    ~world();
+
+    int addMaterial(const material&);
+    int addShape(const shape&);
+    void addWall(const wall&);
+    int addBlock
+    (
+        int shapeI, int materialI, const vector& x, const quaternion& q,
+        const vector& v, const vector& omega
+    );
+
+    //- Throws inputError naming both blocks/elements (initial overlap beyond
+    //  overlapTolerance x smaller radius) or block/element/wall (element
+    //  outside a wall: its centre behind the plane or overlapping beyond it)
+    void check() const;
+
+    const settings& config() const { return settings_; }
+    const contactModel& model() const { return *model_; }
+
+    int nBlocks() const { return int(blocks_.size()); }
+    int nElements() const { return int(elBlock_.size()); }
+    int nMaterials() const { return int(materials_.size()); }
+    int nShapes() const { return int(shapes_.size()); }
+    const std::vector<wall>& walls() const { return walls_; }
+
+    const block& blockAt(int b) const { return blocks_[b]; }
+    //- Writable state: changes of x or q are detected by advance() (forces
+    //  recomputed); v, omega, fExt, tExt, fixed may be set freely
+    block& blockAt(int b) { return blocks_[b]; }
+    const shape& shapeOf(int b) const { return shapes_[blocks_[b].shapeI]; }
+    const material& materialOf(int b) const
+    {
+        return materials_[blocks_[b].materialI];
+    }
+    const materialPair& pairOf(int matA, int matB) const;
+    const materialPair& wallPairOf(int mat, int wallI) const;
+
+    vector elementCentre(int b, int e) const;
+    vector velocityAt(int b, const vector& p) const;
+
+    void setExternal(int b, const vector& F, const vector& T);
+
+    //- Advance by dt in sub-steps (see above)
+    void advance(double dt);
+
+    double stableStep() const;
+    int lastSubSteps() const { return lastSubSteps_; }
+    double time() const { return time_; }
+
+    //- Where warnings go (default: std::cerr)
+    void setWarningHandler(std::function<void(const std::string&)> f)
+    {
+        warn_ = std::move(f);
+    }
+
+    // Diagnostics
+    int nContacts() const { return int(contacts_.size()); }
+    const std::vector<contact>& contacts() const { return contacts_; }
+    long long contactEvaluations() const { return nContactEvaluations_; }
+    double kineticEnergy() const;
+    double elasticEnergy() const;     // springs of the current contacts
+    double potentialEnergy() const;   // -m g.x summed
+
+    //- Full state at full precision (hexfloat), with contact histories
+    void write(std::ostream&) const;
+
+    //- Read a state written by write() into a world set up with the same
+    //  materials, shapes, walls and blocks; throws inputError on mismatch
+    void read(std::istream&);
+};
+
+} // End namespace clumpDEM
+
+#endif

@@ -1,0 +1,177 @@
+#include "world.H"
+#include <cmath>
+
+clumpDEM::contactCoeffs clumpDEM::world::coeffsFor(int i, int j) const
+{
+    const int bi = elBlock_[i];
+    const int mi = blocks_[bi].materialI;
+    if (j < 0)
+    {
+        return model_->coeffs
+        (
+            wallPairOf(mi, -1 - j), elRadius_[i], massStar(bi, -1)
+        );
+    }
+    const int bj = elBlock_[j];
+    return model_->coeffs
+    (
+        pairOf(mi, blocks_[bj].materialI),
+        rStar(elRadius_[i], elRadius_[j]),
+        massStar(bi, bj)
+    );
+}
+
+
+const clumpDEM::world::contact* clumpDEM::world::findOld(int i, int j) const
+{
+    if (i + 1 >= int(cStartOld_.size())) return nullptr;
+    for (int k = cStartOld_[i]; k < cStartOld_[i + 1]; ++k)
+    {
+        if (contactsOld_[k].j == j) return &contactsOld_[k];
+    }
+    return nullptr;
+}
+
+
+inline void clumpDEM::world::contactForce
+(
+    int bi, int bj, const vector& n, const vector& p, contact& c, double h
+)
+{
+    // Relative velocity of i to j at the contact point; n points from i to j
+    const block& ki = blocks_[bi];
+    vector rel = ki.v + ki.omega.cross(p - ki.x);
+    if (bj >= 0)
+    {
+        const block& kj = blocks_[bj];
+        rel -= kj.v + kj.omega.cross(p - kj.x);
+    }
+    const double vn = rel.dot(n);
+    const vector vt = rel - vn*n;
+
+    double Fn;
+    vector Ft;
+    model_->force(c.c, c.delta, vn, n, vt, c.xi, h, Fn, Ft);
+    ++nContactEvaluations_;
+
+    const vector F = Ft - Fn*n;          // on element i
+    force_[bi] += F;
+    torque_[bi] += (p - ki.x).cross(F);
+    if (bj >= 0)
+    {
+        force_[bj] -= F;
+        torque_[bj] -= (p - blocks_[bj].x).cross(F);
+    }
+}
+
+
+void clumpDEM::world::computeForces(double h)
+{
+    const int nEl = nElements();
+    const int nb = nBlocks();
+    const bool twoD = settings_.nDim == 2;
+
+    // Element world positions, once per sub-step
+    for (int b = 0; b < nb; ++b)
+    {
+        force_[b].setZero();
+        torque_[b].setZero();
+        const tensor& R = rot_[b];
+        const vector& x = blocks_[b].x;
+        for (int i = blockStart_[b]; i < blockStart_[b + 1]; ++i)
+        {
+            elPos_[i] = x + R*elOffset_[i];
+        }
+    }
+
+    cells_.build(elPos_, 2*maxRadius_, settings_.nDim);
+
+    contacts_.swap(contactsOld_);
+    cStart_.swap(cStartOld_);
+    contacts_.clear();
+    cStart_.resize(nEl + 1);
+
+    const int nw = int(walls_.size());
+    const int nz = twoD ? 0 : 1;
+    const int nx = cells_.nx(), ny = cells_.ny(), nzc = cells_.nz();
+    const std::vector<int>& items = cells_.items();
+
+    for (int i = 0; i < nEl; ++i)
+    {
+        cStart_[i] = int(contacts_.size());
+        const int bi = elBlock_[i];
+        const vector& pi = elPos_[i];
+        const double ri = elRadius_[i];
+        const bool fixedI = blocks_[bi].fixed;
+
+        // Walls
+        if (!fixedI)
+        {
+            for (int w = 0; w < nw; ++w)
+            {
+                const wall& wl = walls_[w];
+                const double d = (pi - wl.point).dot(wl.normal);
+                const double delta = ri - d;
+                if (delta <= 0) continue;
+                const int j = -1 - w;
+                const contact* old = findOld(i, j);
+                contacts_.push_back
+                (
+                    old ? *old : contact{j, vector::Zero(), 0, coeffsFor(i, j)}
+                );
+                contact& c = contacts_.back();
+                c.delta = delta;
+                const vector n = -wl.normal;
+                const vector p = pi + (ri - 0.5*delta)*n;
+                contactForce(bi, -1, n, p, c, h);
+            }
+        }
+
+        // Other blocks' elements in this and the neighbouring cells
+        int ci, cj, ck;
+        cells_.ijk(cells_.cellOf(i), ci, cj, ck);
+        const int k0 = std::max(ck - nz, 0), k1 = std::min(ck + nz, nzc - 1);
+        const int j0 = std::max(cj - 1, 0), j1 = std::min(cj + 1, ny - 1);
+        const int i0 = std::max(ci - 1, 0), i1 = std::min(ci + 1, nx - 1);
+        for (int kk = k0; kk <= k1; ++kk)
+        for (int jj = j0; jj <= j1; ++jj)
+        {
+            const int c0 = cells_.index(i0, jj, kk);
+            const int c1 = cells_.index(i1, jj, kk);
+            for (int s = cells_.start(c0); s < cells_.start(c1 + 1); ++s)
+            {
+                const int j = items[s];
+                if (j <= i) continue;
+                const int bj = elBlock_[j];
+                if (bj == bi || (fixedI && blocks_[bj].fixed)) continue;
+                const vector d = elPos_[j] - pi;
+                const double rs = ri + elRadius_[j];
+                const double d2 = d.squaredNorm();
+                if (d2 >= rs*rs) continue;
+
+                const double dist = std::sqrt(d2);
+                const contact* old = findOld(i, j);
+                contacts_.push_back
+                (
+                    old ? *old : contact{j, vector::Zero(), 0, coeffsFor(i, j)}
+                );
+                contact& c = contacts_.back();
+                c.delta = rs - dist;
+                const vector n = dist > 0 ? vector(d/dist) : vector::UnitX();
+                const vector p = pi + (ri - 0.5*c.delta)*n;
+                contactForce(bi, bj, n, p, c, h);
+            }
+        }
+    }
+    cStart_[nEl] = int(contacts_.size());
+
+    if (twoD)
+    {
+        for (int b = 0; b < nb; ++b)
+        {
+            force_[b].z() = 0;
+            torque_[b].x() = 0;
+            torque_[b].y() = 0;
+        }
+    }
+}

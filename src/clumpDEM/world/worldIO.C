@@ -1,0 +1,224 @@
+#include "world.H"
+#include <cstdlib>
+#include <istream>
+#include <ostream>
+
+namespace
+{
+    void put(std::ostream& os, const clumpDEM::vector& v)
+    {
+        os << ' ' << v.x() << ' ' << v.y() << ' ' << v.z();
+    }
+
+    struct reader
+    {
+        std::istream& is;
+
+        std::string word()
+        {
+            std::string w;
+            if (!(is >> w))
+            {
+                throw clumpDEM::inputError("state: unexpected end of input");
+            }
+            return w;
+        }
+        void expect(const std::string& key)
+        {
+            const std::string w = word();
+            if (w != key)
+            {
+                throw clumpDEM::inputError
+                (
+                    "state: expected entry " + key + ", found " + w
+                );
+            }
+        }
+        double number()
+        {
+            const std::string w = word();
+            char* end = nullptr;
+            const double v = std::strtod(w.c_str(), &end);
+            if (end == w.c_str() || *end != '\0')
+            {
+                throw clumpDEM::inputError("state: bad number " + w);
+            }
+            return v;
+        }
+        long long integer()
+        {
+            const std::string w = word();
+            char* end = nullptr;
+            const long long v = std::strtoll(w.c_str(), &end, 10);
+            if (end == w.c_str() || *end != '\0')
+            {
+                throw clumpDEM::inputError("state: bad integer " + w);
+            }
+            return v;
+        }
+        clumpDEM::vector vec()
+        {
+            const double x = number(), y = number(), z = number();
+            return clumpDEM::vector(x, y, z);
+        }
+    };
+}
+
+
+void clumpDEM::world::write(std::ostream& os) const
+{
+    const std::ios::fmtflags flags = os.flags();
+    os << std::hexfloat;
+    os << "clumpDEMState 1\n"
+       << "nDim " << settings_.nDim << " nBlocks " << nBlocks()
+       << " nElements " << nElements() << " nWalls " << walls_.size() << '\n'
+       << "time " << time_ << '\n'
+       << "lastSubSteps " << lastSubSteps_ << '\n'
+       << "forcesValid " << int(forcesValid_) << '\n';
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        const block& k = blocks_[b];
+        os << "block " << b << ' ' << k.shapeI << ' ' << k.materialI << ' '
+           << int(k.fixed);
+        put(os, k.x);
+        put(os, k.v);
+        put(os, k.omega);
+        os << ' ' << k.q.w() << ' ' << k.q.x() << ' ' << k.q.y() << ' '
+           << k.q.z() << ' ' << k.angle;
+        put(os, k.fExt);
+        put(os, k.tExt);
+        put(os, k.fContact);
+        put(os, k.tContact);
+        put(os, force_[b]);
+        put(os, torque_[b]);
+        os << '\n';
+    }
+    os << "contacts " << contacts_.size() << '\n';
+    for (int i = 0; i + 1 < int(cStart_.size()); ++i)
+    {
+        for (int c = cStart_[i]; c < cStart_[i + 1]; ++c)
+        {
+            const contact& k = contacts_[c];
+            os << i << ' ' << k.j;
+            put(os, k.xi);
+            os << ' ' << k.delta << '\n';
+        }
+    }
+    os << "end\n";
+    os.flags(flags);
+}
+
+
+void clumpDEM::world::read(std::istream& is)
+{
+    reader r{is};
+    r.expect("clumpDEMState");
+    if (r.integer() != 1)
+    {
+        throw inputError("state: unknown clumpDEMState version");
+    }
+    auto match = [&r](const std::string& key, long long want)
+    {
+        r.expect(key);
+        const long long got = r.integer();
+        if (got != want)
+        {
+            throw inputError
+            (
+                "state: entry " + key + " = " + std::to_string(got)
+              + " does not match this world (" + std::to_string(want) + ")"
+            );
+        }
+    };
+    match("nDim", settings_.nDim);
+    match("nBlocks", nBlocks());
+    match("nElements", nElements());
+    match("nWalls", walls_.size());
+    r.expect("time");
+    const double t = r.number();
+    r.expect("lastSubSteps");
+    const int ls = int(r.integer());
+    r.expect("forcesValid");
+    const bool fv = r.integer() != 0;
+
+    std::vector<block> blocks = blocks_;
+    std::vector<vector> force(nBlocks()), torque(nBlocks());
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        block& k = blocks[b];
+        r.expect("block");
+        const std::string where = "state: block " + std::to_string(b);
+        if (r.integer() != b || r.integer() != k.shapeI
+         || r.integer() != k.materialI)
+        {
+            throw inputError
+            (
+                where + ": index, shape or material does not match this world"
+            );
+        }
+        k.fixed = r.integer() != 0;
+        k.x = r.vec();
+        k.v = r.vec();
+        k.omega = r.vec();
+        const double w = r.number(), x = r.number(), y = r.number(),
+            z = r.number();
+        k.q = quaternion(w, x, y, z);
+        k.angle = r.number();
+        k.fExt = r.vec();
+        k.tExt = r.vec();
+        k.fContact = r.vec();
+        k.tContact = r.vec();
+        force[b] = r.vec();
+        torque[b] = r.vec();
+    }
+
+    r.expect("contacts");
+    const long long nc = r.integer();
+    std::vector<contact> contacts;
+    std::vector<int> cStart(nElements() + 1, 0);
+    contacts.reserve(nc);
+    int prev = -1;
+    for (long long c = 0; c < nc; ++c)
+    {
+        const long long i = r.integer(), j = r.integer();
+        if
+        (
+            i < prev || i >= nElements() || j >= nElements()
+         || j < -int(walls_.size())
+        )
+        {
+            throw inputError
+            (
+                "state: contact " + std::to_string(c) + " (" + std::to_string(i)
+              + ", " + std::to_string(j) + ") does not fit this world"
+            );
+        }
+        for (int e = prev + 1; e <= i; ++e) cStart[e] = int(contacts.size());
+        prev = int(i);
+        contact k;
+        k.j = int(j);
+        k.xi = r.vec();
+        k.delta = r.number();
+        k.c = coeffsFor(int(i), int(j));
+        contacts.push_back(k);
+    }
+    for (int e = prev + 1; e <= nElements(); ++e) cStart[e] = int(contacts.size());
+    r.expect("end");
+
+    // Commit
+    blocks_ = blocks;
+    force_ = force;
+    torque_ = torque;
+    contacts_ = contacts;
+    cStart_ = cStart;
+    time_ = t;
+    lastSubSteps_ = ls;
+    forcesValid_ = fv;
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        rot_[b] = blocks_[b].q.toRotationMatrix();
+        lastX_[b] = blocks_[b].x;
+        lastQ_[b] = blocks_[b].q;
+    }
+    updateExtremes();
+}
