@@ -1,0 +1,286 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: unit tests of the clumpDEM contact laws
+  Chung & Ooi (2011) tests 1-5 (method.md section 7), the no-tension
+  restitution, friction on an incline.
+\*---------------------------------------------------------------------------*/
+
+#include "clumpDEMTestTools.H"
+#include "linearSpringDashpot.H"
+#include "hertzMindlin.H"
+#include <gtest/gtest.h>
+
+using namespace clumpDEMTest;
+
+namespace
+{
+
+// Exact Hertz contact time: 2 int_0^1 dx / sqrt(1 - x^(5/2)) = 2.9432
+const double hertzTimeFactor = 2.94320;
+
+struct sphereCase { const char* name; double E, nu, rho; };
+
+//- Two identical spheres, +-v (Chung & Ooi test 1), hertz or linear
+impact twoSpheres(const std::string& law, const sphereCase& m, double R, double v, double h)
+{
+    settings s;
+    s.gravity = vector::Zero();
+    s.contactModel = law;
+    s.referenceVelocity = 2*v;     // the relative impact speed
+    s.fixedStep = h;
+    world w(s);
+    w.addMaterial(makeMaterial(m.rho, m.E, m.nu, 0, 1));
+    w.addShape(shape("ball", {{vector::Zero(), R}}));
+    w.addBlock(0, 0, vector(-R - 0.5*v*h, 0, 0), identity(), vector(v, 0, 0), vector::Zero());
+    w.addBlock(0, 0, vector(R + 0.5*v*h, 0, 0), identity(), vector(-v, 0, 0), vector::Zero());
+    return runImpact(w, 0, h, 10000000);
+}
+
+}
+
+
+TEST(clumpDEMContacts, noTensionRestitutionRelation)
+{
+    // Schwager & Poeschel (2007): nominal 0.2 -> 0.325, 0.5 -> 0.550, 0.9 -> 0.902
+    const double nominal[3] = {0.2, 0.5, 0.9}, real[3] = {0.3249, 0.5503, 0.9020};
+    for (int i = 0; i < 3; ++i)
+    {
+        const double L = std::log(nominal[i]);
+        const double zeta = -L/std::sqrt(L*L + pi*pi);
+        EXPECT_NEAR(linearSpringDashpot::restitution(zeta), real[i], 1e-4);
+    }
+    // Critical damping gives the underdamped limit exp(-2); it keeps falling
+    EXPECT_NEAR(linearSpringDashpot::restitution(1.0), std::exp(-2.0), 1e-15);
+    EXPECT_NEAR(linearSpringDashpot::restitution(1 - 1e-7), std::exp(-2.0), 1e-6);
+    EXPECT_NEAR(linearSpringDashpot::restitution(1 + 1e-7), std::exp(-2.0), 1e-6);
+    EXPECT_LT(linearSpringDashpot::restitution(2.0), 0.05);
+}
+
+
+TEST(clumpDEMContacts, linearRestitutionEqualsInput)
+{
+    // Sphere on a rigid plane: rebound/impact speed = input e (real, no tension)
+    for (double e : {0.05, 0.2, 0.5, 0.9})
+    {
+        const double R = 0.01, v = 1;
+        auto w = singleElementWorld("linearSpringDashpot", 3, makeMaterial(2500, 1e9, 0.25, 0, e), R, 0, true, v);
+        const int b = w->addBlock(0, 0, vector(0, R + 1e-9, 0), identity(), vector(0, -v, 0), vector::Zero());
+        const double h = w->stableStep()/40;   // pi sqrt(m/k)/2000
+        settings s = w->config();
+        auto w2 = singleElementWorld("linearSpringDashpot", 3, makeMaterial(2500, 1e9, 0.25, 0, e), R, h, true, v);
+        w2->addBlock(0, 0, vector(0, R + 1e-9, 0), identity(), vector(0, -v, 0), vector::Zero());
+        const impact r = runImpact(*w2, b, h, 1000000);
+        EXPECT_NEAR(r.v.y()/v, e, 1e-4) << "e = " << e;
+        (void)s;
+    }
+}
+
+
+TEST(clumpDEMContacts, chungOoi1TwoSpheresHertz)
+{
+    // Glass and limestone, R = 10 mm, +-10 m/s: Hertz values
+    const sphereCase cases[2] =
+        {{"glass", 4.8e10, 0.20, 2800}, {"limestone", 2.0e10, 0.25, 2500}};
+    const double dRef[2] = {274.1e-6, 368.3e-6}, FRef[2] = {10.70e3, 7.11e3},
+        tRef[2] = {40.3e-6, 54.2e-6};
+    for (int i = 0; i < 2; ++i)
+    {
+        const impact r = twoSpheres("hertzMindlin", cases[i], 0.01, 10, 2e-8);
+        EXPECT_NEAR(r.deltaMax, dRef[i], 0.002*dRef[i]) << cases[i].name;
+        EXPECT_NEAR(r.forceMax, FRef[i], 0.003*FRef[i]) << cases[i].name;
+        // t_c: the exact Hertz 2.9432 delta_max/v (the listed value rounds it)
+        EXPECT_NEAR(r.contactTime, hertzTimeFactor*r.deltaMax/20, 0.002*r.contactTime);
+        EXPECT_NEAR(r.contactTime, tRef[i], 0.006*tRef[i]) << cases[i].name;
+        EXPECT_NEAR(r.v.x(), -10, 1e-3) << "elastic: rebound at -10 m/s";
+    }
+}
+
+
+TEST(clumpDEMContacts, chungOoi1TwoSpheresLinear)
+{
+    // The Hertz-matched linear spring has its own exact values:
+    // delta = v sqrt(m*/k) (= Hertz's), F = k delta, t = pi sqrt(m*/k)
+    const sphereCase glass{"glass", 4.8e10, 0.20, 2800};
+    const impact r = twoSpheres("linearSpringDashpot", glass, 0.01, 10, 2e-8);
+    const double m = 2800*4.0/3.0*pi*1e-6, ms = m/2, Es = 4.8e10/(2*(1 - 0.04));
+    const double Rs = 0.005;
+    const double k = 16.0/15.0*std::sqrt(Rs)*Es*std::pow(15*ms*400/(16*std::sqrt(Rs)*Es), 0.2);
+    const double d = 20*std::sqrt(ms/k);
+    EXPECT_NEAR(r.deltaMax, d, 1e-4*d);
+    EXPECT_NEAR(r.deltaMax, 274.1e-6, 0.001*274.1e-6);       // = Hertz's
+    EXPECT_NEAR(r.forceMax, k*d, 1e-4*k*d);
+    EXPECT_NEAR(r.forceMax, 8.56e3, 0.002*8.56e3);          // 4/5 of Hertz's
+    EXPECT_NEAR(r.contactTime, pi*std::sqrt(ms/k), 0.001*pi*std::sqrt(ms/k));
+    EXPECT_NEAR(r.contactTime, 43.1e-6, 0.002*43.1e-6);
+}
+
+
+TEST(clumpDEMContacts, chungOoi2SphereOnPlane)
+{
+    // R = 0.1 m, v = 0.2 m/s onto a rigid plane: Al alloy and Mg alloy
+    const sphereCase cases[2] =
+        {{"Al", 7.0e10, 0.30, 2699}, {"Mg", 4.0e10, 0.35, 1800}};
+    const double dRef[2] = {49.7e-6, 52.1e-6}, FRef[2] = {11.37e3, 7.23e3},
+        tRef[2] = {732e-6, 767e-6};
+    for (int i = 0; i < 2; ++i)
+    {
+        for (const std::string law : {"hertzMindlin", "linearSpringDashpot"})
+        {
+            const double h = 4e-7, R = 0.1, v = 0.2;
+            const sphereCase& c = cases[i];
+            auto w = singleElementWorld(law, 3, makeMaterial(c.rho, c.E, c.nu, 0, 1), R, h, true, v);
+            w->addBlock(0, 0, vector(0, R + 0.5*v*h, 0), identity(), vector(0, -v, 0), vector::Zero());
+            const impact r = runImpact(*w, 0, h, 10000000);
+            EXPECT_NEAR(r.deltaMax, dRef[i], 0.002*dRef[i]) << c.name << ' ' << law;
+            if (law == "hertzMindlin")
+            {
+                EXPECT_NEAR(r.forceMax, FRef[i], 0.003*FRef[i]) << c.name;
+                EXPECT_NEAR(r.contactTime, hertzTimeFactor*r.deltaMax/v, 0.002*r.contactTime);
+                EXPECT_NEAR(r.contactTime, tRef[i], 0.005*tRef[i]) << c.name;
+            }
+            else
+            {
+                // Linear: F = 4/5 Hertz, t_c = 1.069 x Hertz (pi delta/v)
+                EXPECT_NEAR(r.forceMax, 0.8*FRef[i], 0.003*FRef[i]) << c.name;
+                EXPECT_NEAR(r.contactTime, pi*r.deltaMax/v, 0.002*r.contactTime);
+            }
+            EXPECT_NEAR(r.v.y(), v, 1e-4*v) << "elastic rebound " << c.name;
+        }
+    }
+}
+
+
+TEST(clumpDEMContacts, chungOoi3RestitutionHertz)
+{
+    // R = 2.5 mm, v = 3.9 m/s, Al oxide and cast iron, e = 0.2 ... 1.0
+    const sphereCase cases[2] =
+        {{"Al oxide", 3.8e11, 0.23, 4000}, {"cast iron", 1.0e11, 0.25, 7000}};
+    for (const sphereCase& c : cases)
+    {
+        for (double e : {0.2, 0.4, 0.6, 0.8, 1.0})
+        {
+            const double R = 2.5e-3, v = 3.9, h = 2e-9;
+            auto w = singleElementWorld("hertzMindlin", 3, makeMaterial(c.rho, c.E, c.nu, 0, e), R, h, true, v);
+            w->addBlock(0, 0, vector(0, R + 0.5*v*h, 0), identity(), vector(0, -v, 0), vector::Zero());
+            const impact r = runImpact(*w, 0, h, 10000000);
+            EXPECT_NEAR(r.v.y()/v, e, 1e-3) << c.name << " e = " << e;
+        }
+    }
+    // Speed independent: the same damping at 10x lower speed
+    hertzMindlin law{settings()};
+    const double g = law.dampingFor(0.5);
+    EXPECT_NEAR(hertzMindlin::restitution(g), 0.5, 1e-7);
+}
+
+
+namespace
+{
+
+//- Oblique impact on a plane in the sliding regime: returns the rebound
+//  (v, omega) of a sphere (nDim 3) or disc (nDim 2)
+impact oblique
+(
+    const std::string& law, int nDim, const material& m, double R,
+    double vn, double vt, double h
+)
+{
+    auto w = singleElementWorld(law, nDim, m, R, h, true, std::hypot(vn, vt));
+    w->addBlock(0, 0, vector(0, R + 0.5*vn*h, 0), identity(), vector(vt, -vn, 0), vector::Zero());
+    return runImpact(*w, 0, h, 10000000);
+}
+
+}
+
+
+TEST(clumpDEMContacts, chungOoi4ObliqueSliding)
+{
+    // Al oxide, |v| = 3.9 m/s, e = 0.98, mu = 0.092, sliding angles only:
+    // 3D: tan(theta) >= 3.5 mu (1+e); disc: >= 3 mu (1+e)
+    const double mu = 0.092, e = 0.98, R = 2.5e-3, V = 3.9;
+    const material m = makeMaterial(4000, 3.8e11, 0.23, mu, e);
+    for (int nDim : {3, 2})
+    {
+        const double inertia = nDim == 3 ? 0.4 : 0.5;   // I/(m R^2)
+        for (const std::string law : {"hertzMindlin", "linearSpringDashpot"})
+        {
+            for (double deg : {40.0, 55.0, 70.0, 85.0})
+            {
+                const double th = deg*pi/180;
+                ASSERT_GE(std::tan(th), (1/inertia + 1)*mu*(1 + e));
+                const double vn = V*std::cos(th), vt = V*std::sin(th);
+                const impact r = oblique(law, nDim, m, R, vn, vt, 2e-9);
+                const double et = 1 - mu*(1 + e)/std::tan(th);
+                const double spin = -mu*(1 + e)*vn/(inertia*R);
+                EXPECT_NEAR(r.v.x()/vt, et, 2e-3) << nDim << "D " << law << ' ' << deg;
+                EXPECT_NEAR(r.omega.z(), spin, 0.003*std::abs(spin)) << nDim << "D " << law << ' ' << deg;
+                EXPECT_NEAR(r.v.y()/vn, e, 2e-3) << nDim << "D " << law << ' ' << deg;
+            }
+        }
+    }
+}
+
+
+TEST(clumpDEMContacts, chungOoi5ConstantNormalSpeed)
+{
+    // Steel, R = 10 um, v_n = 5 m/s, e = 1, mu = 0.3; psi = v_t/(mu v_n)
+    // sliding (3D psi >= 7, disc psi >= 6): contact-point rebound psi' = psi - 7
+    // (disc: - 6), R omega'/(mu v_n) = -5 (disc: -4).  These rigid-body
+    // values take the lever arm R; the law's contact point is mid-overlap,
+    // R - delta/2, with delta_max/R = 0.65% here: tolerance 0.03 (0.6%)
+    const double mu = 0.3, R = 1e-5, vn = 5;
+    const material m = makeMaterial(7850, 2.08e11, 0.30, mu, 1);
+    for (int nDim : {3, 2})
+    {
+        const double shift = nDim == 3 ? 7 : 6, spin = nDim == 3 ? -5 : -4;
+        for (double psi : {8.0, 10.0, 14.0})
+        {
+            const impact r = oblique("hertzMindlin", nDim, m, R, vn, psi*mu*vn, 2e-11);
+            // Contact point (0, -R, 0): tangential velocity v_x + R omega_z
+            const double vcp = r.v.x() + R*r.omega.z();
+            EXPECT_NEAR(vcp/(mu*vn), psi - shift, 0.03) << nDim << "D psi " << psi;
+            EXPECT_NEAR(R*r.omega.z()/(mu*vn), spin, 0.03) << nDim << "D psi " << psi;
+            EXPECT_NEAR(r.v.y(), vn, 1e-3*vn);
+        }
+    }
+}
+
+
+TEST(clumpDEMContacts, blockOnIncline)
+{
+    // A 3-disc plate on a floor with gravity tilted by alpha (= an incline):
+    // sticks below the friction angle, slides with g (sin - mu cos) above
+    const double mu = 0.5, g = 9.81, r = 0.01;
+    for (const std::string law : {"linearSpringDashpot", "hertzMindlin"})
+    {
+        for (double deg : {15.0, 40.0})
+        {
+            const double a = deg*pi/180;
+            settings s;
+            s.nDim = 2;
+            s.depth = 0.02;
+            s.gravity = vector(g*std::sin(a), -g*std::cos(a), 0);
+            s.contactModel = law;
+            world w(s);
+            w.addMaterial(makeMaterial(2500, 1e8, 0.25, mu, 0.3));
+            w.addShape(shape::named("plate", r, 0, 3, "plate", 2, 0.02));
+            w.addWall({"floor", vector::Zero(), vector(0, 1, 0)});
+            w.addBlock(0, 0, vector(0, r, 0), identity(), vector::Zero(), vector::Zero());
+            w.check();
+            // Settle, then measure over 0.2 s
+            for (int i = 0; i < 50; ++i) w.advance(1e-3);
+            const double x0 = w.blockAt(0).x.x(), v0 = w.blockAt(0).v.x();
+            for (int i = 0; i < 200; ++i) w.advance(1e-3);
+            const double x1 = w.blockAt(0).x.x(), v1 = w.blockAt(0).v.x();
+            if (std::tan(a) < mu)
+            {
+                EXPECT_LT(std::abs(x1 - x0), 1e-6*r) << law << " must stick at " << deg;
+                EXPECT_LT(std::abs(v1), 1e-6) << law;
+            }
+            else
+            {
+                const double acc = g*(std::sin(a) - mu*std::cos(a));
+                EXPECT_NEAR((v1 - v0)/0.2, acc, 1e-4*acc) << law << " slides at " << deg;
+                EXPECT_NEAR(std::abs(w.blockAt(0).omega.z()), 0, 1e-6);
+            }
+        }
+    }
+}
