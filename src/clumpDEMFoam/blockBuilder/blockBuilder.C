@@ -90,10 +90,6 @@ clumpDEM::settings Foam::blockBuilder::readSettings
     s.fixedStep = d.getOrDefault<scalar>("fixedStep", 0);
     s.overlapTolerance =
         d.getOrDefault<scalar>("overlapTolerance", s.overlapTolerance);
-    s.warning = [](const std::string& msg)
-    {
-        WarningInFunction << "clumpDEM: " << msg.c_str() << endl;
-    };
 
     if (s.contactModel != "linearSpringDashpot" && s.contactModel != "hertzMindlin")
     {

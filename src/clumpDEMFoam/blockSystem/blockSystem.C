@@ -7,7 +7,7 @@
 #include "meshWalls.H"
 #include "clumpDEMFoamTools.H"
 #include "uniformDimensionedFields.H"
-#include "cpuTime.H"
+#include <ctime>
 #include "Pstream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -22,7 +22,7 @@ namespace Foam
 
 Foam::vector Foam::blockSystem::readGravity() const
 {
-    const IOobject io
+    IOobject io
     (
         "g",
         mesh_.time().constant(),
@@ -207,6 +207,14 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
         [&]{ return std::unique_ptr<clumpDEM::world>(new clumpDEM::world(s)); }
     );
 
+    world_->setWarningHandler
+    (
+        [](const std::string& msg)
+        {
+            WarningInFunction << "clumpDEM: " << msg.c_str() << endl;
+        }
+    );
+
     blockBuilder builder(dict_, nDim_, depth_, zMid_);
     builder.build(*world_, meshWallList, &mesh_);
     walls_ = builder.walls();
@@ -244,9 +252,9 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
 
 void Foam::blockSystem::advance(scalar dt)
 {
-    Foam::cpuTime timer;
+    const std::clock_t start = std::clock();
     world_->advance(dt);
-    cpuTime_ = timer.cpuTimeIncrement();
+    cpuTime_ = scalar(std::clock() - start)/CLOCKS_PER_SEC;
 }
 
 

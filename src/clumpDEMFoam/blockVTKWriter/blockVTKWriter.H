@@ -44,6 +44,7 @@ SourceFiles
 #define blockVTKWriter_H
 
 #include "fileName.H"
+#include "label.H"
 #include "world.H"
 
 #include <string>

@@ -1,0 +1,247 @@
+#!/usr/bin/python3
+"""Checks of the dry-DEM regression (tests/regression/demOnly/Allrun).
+
+Each check reads the block table postProcessing/blocks/<t0>/blockState.dat
+of a case run by clumpDEMFoam and compares with an analytic value, printing
+PASS/FAIL lines that name the quantity, its value and the allowed range.
+
+    check.py impact   case R V rho E nu scale e law nDim depth
+    check.py slide    case theta mu g
+    check.py stick    case theta
+    check.py pile     case xmin xmax ymin ymax R rho E nu scale depth V
+    check.py restart  caseA caseB time
+
+The analytic values (method.md section 5), for a contact of an element of
+radius R with a rigid wall (R* = R, m* = m, E* = scale E/(1 - nu^2)):
+  Hertz:  delta_max = (15 m V^2 / (16 E* sqrt(R)))^(2/5),
+          t_c = 2.87 (m^2/(R E*^2 V))^(1/5)
+  linear spring matched to Hertz at the reference velocity V (the same
+  delta_max when e = 1); with damping, the no-tension law's maximum overlap
+  for the dashpot that gives the real restitution e, from the 1D equation
+  X'' = -X - 2 zeta X' (X = omega0 delta/V) integrated here independently of
+  the library (RK4, the contact ends when the force X + 2 zeta X' reaches 0).
+"""
+
+import glob
+import math
+import os
+import sys
+
+import numpy as np
+
+failures = 0
+
+
+def report(name, value, lo, hi):
+    """PASS/FAIL line for one number and its allowed range"""
+    global failures
+    ok = lo <= value <= hi
+    if not ok:
+        failures += 1
+    print("%s %s = %.6g (allowed %.6g .. %.6g)"
+          % ("PASS" if ok else "FAIL", name, value, lo, hi))
+    return ok
+
+
+def table(case):
+    """Rows of the block table, sorted by time: dict block -> 2D array"""
+    files = sorted(glob.glob(os.path.join(case, "postProcessing", "blocks",
+                                          "*", "blockState.dat")))
+    if not files:
+        print("FAIL no block table in %s" % case)
+        sys.exit(1)
+    rows = []
+    for f in files:
+        rows.extend(np.atleast_2d(np.loadtxt(f, comments="#")))
+    data = np.array(rows)
+    out = {}
+    for b in np.unique(data[:, 1]).astype(int):
+        d = data[data[:, 1] == b]
+        d = d[np.argsort(d[:, 0], kind="stable")]
+        out[b] = d
+    return out
+
+
+def columns(d, nDim):
+    """time, x (n x 3), v (n x 3), omega (n x 3), angle or quaternion"""
+    if nDim == 2:
+        return d[:, 0], d[:, 2:5], d[:, 6:9], d[:, 9:12], d[:, 5]
+    return d[:, 0], d[:, 2:5], d[:, 9:12], d[:, 12:15], d[:, 5:9]
+
+
+def noTension(zeta, n=20000):
+    """Restitution and max X of X'' = -X - 2 zeta X', X(0)=0, X'(0)=1,
+    ending when the force X + 2 zeta X' reaches zero (RK4)"""
+    tEnd = 2*math.pi + 10*zeta
+    h = tEnd/n
+    x, v = 0.0, 1.0
+    xMax = 0.0
+
+    def f(x, v):
+        return v, -x - 2*zeta*v
+
+    for _ in range(n):
+        k1 = f(x, v)
+        k2 = f(x + h/2*k1[0], v + h/2*k1[1])
+        k3 = f(x + h/2*k2[0], v + h/2*k2[1])
+        k4 = f(x + h*k3[0], v + h*k3[1])
+        xn = x + h/6*(k1[0] + 2*k2[0] + 2*k3[0] + k4[0])
+        vn = v + h/6*(k1[1] + 2*k2[1] + 2*k3[1] + k4[1])
+        F0, F1 = x + 2*zeta*v, xn + 2*zeta*vn
+        if F1 <= 0 or xn <= 0:
+            s = F0/(F0 - F1) if F0 != F1 else 1
+            return -(v + s*(vn - v)), xMax
+        x, v = xn, vn
+        xMax = max(xMax, x)
+    return -v, xMax
+
+
+def dampingFor(e):
+    """zeta of the no-tension linear contact with real restitution e"""
+    lo, hi = 0.0, 5.0
+    for _ in range(60):
+        mid = 0.5*(lo + hi)
+        if noTension(mid, 4000)[0] > e:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5*(lo + hi)
+
+
+def elementMass(R, rho, nDim, depth):
+    return rho*(math.pi*R*R*depth if nDim == 2 else 4/3*math.pi*R**3)
+
+
+def hertzOverlap(m, V, Es, R):
+    return (15*m*V*V/(16*Es*math.sqrt(R)))**0.4
+
+
+def checkImpact(case, R, V, rho, E, nu, scale, e, law, nDim, depth):
+    """Single element dropped (g = 0) at speed V onto the floor y = 0"""
+    t, x, v, _, _ = columns(table(case)[0], nDim)
+    m = elementMass(R, rho, nDim, depth)
+    Es = scale*E/(1 - nu*nu)
+    dH = hertzOverlap(m, V, Es, R)
+
+    overlap = R - x[:, 1]
+    inContact = overlap > 0
+    if not inContact.any():
+        report("%s: max overlap [m]" % case, 0, dH*0.99, dH*1.01)
+        return
+    last = np.nonzero(inContact)[0][-1]
+    eMeas = v[last + 1:, 1].max()/V if last + 1 < len(t) else 0
+    dMax = overlap.max()
+    dt = t[1] - t[0]
+
+    if law == "hertzMindlin":
+        if e < 1:
+            print("hertzMindlin damped overlap not checked")
+        dExp = dH
+        tc = 2.87*(m*m/(R*Es*Es*V))**0.2
+        tMeas = inContact.sum()*dt
+        report("%s: contact time [s]" % case, tMeas,
+               tc*0.98 - dt, tc*1.02 + dt)
+    else:
+        k = 16/15*math.sqrt(R)*Es*(15*m*V*V/(16*math.sqrt(R)*Es))**0.2
+        w0 = math.sqrt(k/m)
+        zeta = dampingFor(e) if e < 1 else 0.0
+        dExp = V/w0*noTension(zeta)[1]
+        print("linear spring k = %.6g N/m, zeta = %.6g, Hertz overlap %.6g m"
+              % (k, zeta, dH))
+    report("%s: max overlap [m]" % case, dMax, dExp*0.99, dExp*1.01)
+    report("%s: restitution" % case, eMeas, e*0.99, e*1.01)
+
+
+def checkSlide(case, theta, mu, g):
+    """Plate sliding down a ramp of angle theta: a = g (sin - mu cos)"""
+    th = math.radians(theta)
+    tan = np.array([math.cos(th), math.sin(th), 0])
+    t, x, v, w, ang = columns(table(case)[0], 2)
+    s = v @ tan
+    sel = (t >= 0.05) & (t <= t[-1])
+    a = -np.polyfit(t[sel], s[sel], 1)[0]
+    aExp = g*(math.sin(th) - mu*math.cos(th))
+    report("%s: sliding acceleration [m/s2]" % case, a, aExp*0.98, aExp*1.02)
+    report("%s: tilt change [deg]" % case, abs(ang[-1] - ang[0]), 0, 0.1)
+
+
+def checkStick(case, theta):
+    """Plate on a ramp with mu > tan(theta): stays"""
+    t, x, v, w, ang = columns(table(case)[0], 2)
+    report("%s: final speed [m/s]" % case, np.linalg.norm(v[-1]), 0, 1e-3)
+    report("%s: displacement [m]" % case, np.linalg.norm(x[-1] - x[0]),
+           0, 1e-4)
+
+
+def checkPile(case, xmin, xmax, ymin, ymax, R, rho, E, nu, scale, depth, V):
+    """Pile at rest inside the box; overlaps within the static bound"""
+    tab = table(case)
+    tEnd = max(d[-1, 0] for d in tab.values())
+    vMax = 0
+    mTot = 0
+    lo = np.array([xmin, ymin])
+    hi = np.array([xmax, ymax])
+    inside = True
+    for b, d in tab.items():
+        t, x, v, _, _ = columns(d, 2)
+        vMax = max(vMax, np.linalg.norm(v[-1]))
+        if not (np.all(x[-1, :2] > lo) and np.all(x[-1, :2] < hi)):
+            inside = False
+            print("block %d at %s outside the box" % (b, x[-1]))
+    report("%s: blocks inside the box (1 = yes)" % case,
+           1 if inside else 0, 1, 1)
+    report("%s: largest speed at t = %g [m/s]" % (case, tEnd), vMax, 0, 0.01)
+
+    # Static bound: no contact force exceeds the weight of the whole pile;
+    # the softest element contact (element-element, m* = M/2 of a block)
+    with open(os.path.join(case, "log.clumpDEMFoam")) as f:
+        log = f.read()
+    overlaps = [float(l.split("max overlap")[1].split()[0])
+                for l in log.splitlines() if "max overlap" in l]
+    nBlocks = len(tab)
+    mEl = elementMass(R, rho, 2, depth)
+    Es = scale*E/(1 - nu*nu)/2        # two equal elements
+    Rs = R/2
+    ms = 4*mEl/2                      # two plates of 4 elements
+    k = 16/15*math.sqrt(Rs)*Es*(15*ms*V*V/(16*math.sqrt(Rs)*Es))**0.2
+    W = nBlocks*4*mEl*9.81
+    bound = W/k
+    report("%s: max overlap at rest [m]" % case, overlaps[-1], 0, bound)
+    report("%s: max overlap at rest / radius" % case, overlaps[-1]/R,
+           0, 0.05)
+
+
+def checkRestart(caseA, caseB, time):
+    """blockState of a run and of its restart identical at time"""
+    pa = os.path.join(caseA, time, "uniform", "blockState")
+    pb = os.path.join(caseB, time, "uniform", "blockState")
+    same = open(pa).read() == open(pb).read()
+    report("restart: blockState at %s identical (1 = yes)" % time,
+           1 if same else 0, 1, 1)
+    ta, tb = table(caseA), table(caseB)
+    diff = 0
+    for b in ta:
+        ra = ta[b][np.isclose(ta[b][:, 0], float(time))][-1]
+        rb = tb[b][np.isclose(tb[b][:, 0], float(time))][-1]
+        diff = max(diff, np.abs(ra[1:] - rb[1:]).max())
+    report("restart: largest difference of the block rows at %s" % time,
+           diff, 0, 0)
+
+
+if __name__ == "__main__":
+    cmd, args = sys.argv[1], sys.argv[2:]
+    if cmd == "impact":
+        checkImpact(args[0], *map(float, args[1:8]), args[8],
+                    int(args[9]), float(args[10]))
+    elif cmd == "slide":
+        checkSlide(args[0], *map(float, args[1:4]))
+    elif cmd == "stick":
+        checkStick(args[0], float(args[1]))
+    elif cmd == "pile":
+        checkPile(args[0], *map(float, args[1:12]))
+    elif cmd == "restart":
+        checkRestart(*args[:3])
+    else:
+        print("unknown check " + cmd)
+        sys.exit(2)
+    sys.exit(1 if failures else 0)
