@@ -4,6 +4,7 @@
 
 #include "blockKinematics.H"
 #include "addToRunTimeSelectionTable.H"
+#include "unitConversion.H"
 
 #include <cmath>
 
