@@ -183,7 +183,8 @@ def block_rows(case, block):
     elements = []
     for line in lines:
         parts = line.split()
-        if parts and parts[0] == 'element' and int(parts[1]) == block:
+        if (len(parts) == 7 and parts[0] == 'element' and '<' not in line
+                and int(parts[1]) == block):
             elements.append([float(x) for x in parts[3:7]])
     return header, names, sel, np.array(elements).reshape(-1, 4)
 
@@ -424,9 +425,14 @@ def fig_mound(cases, args, out):
         except (MissingData, KeyError, ValueError):
             pass
         if len(prof):
-            ax.fill_between(prof[:, 0] / L, prof[:, 1] / L, color=colour,
-                            alpha=0.35)
-            ax.plot(prof[:, 0] / L, prof[:, 1] / L, color=colour, label=text)
+            # samples are bin centres: close the outline on the bed at the
+            # footprint's ends (half a sample beyond the first and last)
+            h = 0.5 * (prof[1, 0] - prof[0, 0]) if len(prof) > 1 else 0
+            sx = np.concatenate([[prof[0, 0] - h], prof[:, 0],
+                                 [prof[-1, 0] + h]]) / L
+            sh = np.concatenate([[0], prof[:, 1], [0]]) / L
+            ax.fill_between(sx, sh, color=colour, alpha=0.35)
+            ax.plot(sx, sh, color=colour, label=text)
         else:
             ax.plot([], [], color=colour, label=text + ' (no blocks at rest)')
     ax.set_aspect('equal', adjustable='datalim')

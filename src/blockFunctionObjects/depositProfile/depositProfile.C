@@ -5,6 +5,7 @@
 #include "depositProfile.H"
 #include "addToRunTimeSelectionTable.H"
 #include "OFstream.H"
+#include "HashSet.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -177,6 +178,7 @@ bool Foam::functionObjects::depositProfile::write()
 
     // Circles of the elements of the blocks at rest
     std::vector<depositGeometry::circle> circles;
+    std::vector<label> circleBlock;
     label nAtRest = 0;
     scalar rMin = GREAT;
     for (label b = 0; b < w.nBlocks(); ++b)
@@ -197,6 +199,7 @@ bool Foam::functionObjects::depositProfile::write()
             const vector d(c.x() - bedPoint_.x(), c.y() - bedPoint_.y(),
                            c.z() - bedPoint_.z());
             circles.push_back({d & direction_, d & up_, els[e].radius});
+            circleBlock.push_back(b);
             rMin = min(rMin, scalar(els[e].radius));
         }
     }
@@ -209,6 +212,21 @@ bool Foam::functionObjects::depositProfile::write()
         circles.empty()
       ? depositGeometry::moundShape()
       : depositGeometry::measure(circles, ds, gap, fitLow_, fitHigh_, prof);
+
+    // Blocks with an element in the footprint
+    labelHashSet inMound;
+    for (size_t i = 0; i < circles.size(); ++i)
+    {
+        if
+        (
+            m.nCircles > 0
+         && circles[i].s >= m.footprintLeft
+         && circles[i].s <= m.footprintRight
+        )
+        {
+            inMound.insert(circleBlock[i]);
+        }
+    }
 
     if (!writeToFile())
     {
@@ -226,8 +244,7 @@ bool Foam::functionObjects::depositProfile::write()
         const scalar x
       : scalarList
         ({
-            scalar(w.nBlocks()), scalar(nAtRest), scalar(m.nCircles > 0
-            ? m.nCircles : 0),
+            scalar(w.nBlocks()), scalar(nAtRest), scalar(inMound.size()),
             m.peakHeight, m.peakPosition, m.footprintLeft, m.footprintRight,
             m.width, m.left.angleDeg, m.right.angleDeg, m.reposeAngleDeg
         })

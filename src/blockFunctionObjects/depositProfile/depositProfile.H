@@ -36,7 +36,8 @@ Description
     per write:
         Time nBlocks nAtRest nInMound peakHeight peakPosition footprintLeft
         footprintRight width leftAngle rightAngle reposeAngle
-    (lengths in m, angles in degrees) with the scales (blockScales, when
+    (nInMound: blocks at rest with an element centre in the footprint;
+    lengths in m, angles in degrees) with the scales (blockScales, when
     rhoLiquid is given) in the header, and at each write time the envelope
     in postProcessing/<name>/<time>/profile.dat: s H sStar HStar (Star: /L).
 

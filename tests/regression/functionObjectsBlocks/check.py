@@ -3,15 +3,17 @@
 - Scales in the blockKinematics header against their formulas: L = 2 (1.5 a
   + r) of the plate, U = sqrt((rho_p/rho_l - 1) |g| L), T = L/U,
   W = (rho_p - rho_l) |g| 4 pi r^2 depth.
-- The plate (block 10) in free flight: x = x0 + vx0 t, y = y0 + vy0 t - g t^2/2,
+- The plate (block 6) in free flight: x = x0 + vx0 t, y = y0 + vy0 t - g t^2/2,
   angle = 30 deg + omega t (unwrapped), no contact, no fluid force; the
   dimensionless columns are the dimensional ones over the scales.
 - Positions and angles equal blockSystem's own table (blockState.dat) at the
   times both have.
-- depositProfile: 10 of 11 blocks at rest, all 10 in the mound; peak height,
-  footprint and width against an independent computation from the positions
-  in blockKinematics.dat; flank angles near the 60 degrees of the packing;
-  profile.dat at the write times with max H = peakHeight.
+- depositProfile: 6 of 7 blocks at rest, all 6 in the mound (a stepped
+  pyramid of plates: 3, 2, 1); peak height, footprint and width against the
+  pyramid's geometry and an independent computation from the element
+  positions (blockKinematics.dat and its element lines); flank angles of the
+  staircase (steps 2 cm wide, 1 cm high: atan(1/2) = 26.6 deg) within a few
+  degrees; profile.dat at the write times with max H = peakHeight.
 
 Usage: check.py <case dir>; exit 0 when all checks pass."""
 import glob
@@ -26,7 +28,7 @@ from regressionTools import read_table, check, report   # noqa: E402
 R, A, DEPTH = 0.005, 0.01, 0.01
 RHO_P, RHO_L, G = 2300.0, 1000.0, 9.81
 X0, V0, ANGLE0, OMEGA = np.array([0.06, 0.15]), np.array([0.1, -0.5]), 30.0, 20.0
-PLATE = 10
+PLATE = 6
 
 
 def one(case, pattern):
@@ -67,12 +69,13 @@ def main(case):
     check('header T / (L/U) - 1', hv.get('T', 0) / (L / U) - 1, -1e-9, 1e-9)
     check('header W / (submerged weight) - 1', hv.get('W', 0) / W - 1,
           -2e-3, 2e-3)
-    elements = [h for h in head if h.startswith('element ')]
-    check('element lines in the header (10 discs + 4)', len(elements), 14, 14)
+    elements = np.array([[float(x) for x in h.split()[1:]] for h in head
+                         if h.startswith('element ') and '<' not in h])
+    check('element lines in the header (7 plates x 4)', len(elements), 28, 28)
 
     b = rows[:, col['block']]
-    check('rows per time = 11 blocks', len(rows) / len(np.unique(rows[:, 0])),
-          11, 11)
+    check('rows per time = 7 blocks', len(rows) / len(np.unique(rows[:, 0])),
+          7, 7)
     p = rows[b == PLATE]
     t = p[:, 0]
     check('plate rows (one per step)', len(p), 50, 50)
@@ -112,7 +115,7 @@ def main(case):
                 nmatch += 1
                 dx = max(dx, np.max(abs(m[0, col['x']:col['x'] + 2] - r[2:4])))
                 da = max(da, abs(((m[0, col['angle']] - r[5]) + 180) % 360 - 180))
-        check('rows matched with blockState.dat', nmatch, 11, len(bs))
+        check('rows matched with blockState.dat', nmatch, 7, len(bs))
         check('max|x - blockState x| [m]', dx, 0, 1e-9)
         check('max|angle - blockState angle| (mod 360) [deg]', da, 0, 1e-6)
 
@@ -125,21 +128,53 @@ def main(case):
     check('depositProfile rows (every 5 steps)', len(drows), 10, 10)
     last = drows[-1]
     tl = last[0]
-    check('nBlocks', last[dcol['nBlocks']], 11, 11)
-    check('nAtRest (the plate flies)', last[dcol['nAtRest']], 10, 10)
-    check('nInMound', last[dcol['nInMound']], 10, 10)
+    check('nBlocks', last[dcol['nBlocks']], 7, 7)
+    check('nAtRest (the flying plate is not)', last[dcol['nAtRest']], 6, 6)
+    check('nInMound', last[dcol['nInMound']], 6, 6)
+    # element circles of the pile at the last time, from the table
     pile = rows[(abs(rows[:, 0] - tl) < 1e-12) & (b < PLATE)]
-    x, y = pile[:, col['x']], pile[:, col['y']]
-    check('pile peak: peakHeight - max(y + r) [m]',
-          last[dcol['peakHeight']] - np.max(y + R), -2e-6, 1e-12)
-    check('pile footprintLeft - min(x - r) [m]',
-          last[dcol['footprintLeft']] - np.min(x - R), -1e-12, 1e-12)
-    check('pile width - (max(x + r) - min(x - r)) [m]',
-          last[dcol['width']] - (np.max(x + R) - np.min(x - R)), -1e-12, 1e-12)
-    check('pile peak height / (2 r + 3 sqrt(3) r)',
-          last[dcol['peakHeight']] / (2 * R + 3 * np.sqrt(3) * R), 0.99, 1.001)
-    for k in ('leftAngle', 'rightAngle', 'reposeAngle'):
-        check('pile %s [deg]' % k, last[dcol[k]], 55, 65)
+    cx, cy = [], []
+    for r in pile:
+        a = np.radians(r[col['angle']])
+        for e in elements[elements[:, 0] == r[col['block']]]:
+            cx.append(r[col['x']] + np.cos(a) * e[2] - np.sin(a) * e[3])
+            cy.append(r[col['y']] + np.sin(a) * e[2] + np.cos(a) * e[3])
+    cx, cy = np.array(cx), np.array(cy)
+    # sampled at bin centres: within ds/2 of the top, r - sqrt(r^2 - ds^2/4)
+    ds = 1e-4
+    check('pile: peakHeight - max(y + r) [m]',
+          last[dcol['peakHeight']] - np.max(cy + R),
+          -(R - np.sqrt(R * R - ds * ds / 4)) - 1e-12, 1e-12)
+    check('pile: footprintLeft - min(x - r) [m]',
+          last[dcol['footprintLeft']] - np.min(cx - R), -1e-12, 1e-12)
+    check('pile: width - (max(x + r) - min(x - r)) [m]',
+          last[dcol['width']] - (np.max(cx + R) - np.min(cx - R)),
+          -1e-12, 1e-12)
+    check('pile: peakHeight / 6 r', last[dcol['peakHeight']] / (6 * R),
+          0.999, 1.0001)
+    check('pile: width / 12 cm', last[dcol['width']] / 0.12, 0.9999, 1.0001)
+    # independent envelope on the same samples and line fits of the flanks
+    left = np.min(cx - R)
+    n = int(np.ceil((np.max(cx + R) - left) / ds - 1e-9))
+    s = left + (np.arange(n) + 0.5) * ds
+    d = s[:, None] - cx[None, :]
+    q = R * R - d * d
+    H = np.max(np.where(q >= 0, cy[None, :] + np.sqrt(np.maximum(q, 0)), 0),
+               axis=1)
+    kp = np.argmax(H)
+    band = (H >= 0.2 * H[kp]) & (H <= 0.8 * H[kp])
+    idx = np.arange(n)
+    for side, sel in (('left', band & (idx < kp)), ('right', band & (idx > kp))):
+        slope = np.polyfit(s[sel], H[sel], 1)[0]
+        check('pile: %sAngle - independent fit [deg]' % side,
+              last[dcol[side + 'Angle']] - np.degrees(np.arctan(abs(slope))),
+              -1e-6, 1e-6)
+    # a staircase (steps 2 cm wide, 1 cm high): the fit through its samples
+    # between 20 % and 80 % of the height is flatter than its corners' line
+    check('pile: reposeAngle [deg] (corners: 26.6)',
+          last[dcol['reposeAngle']], 18, 28)
+    check('pile: |leftAngle - rightAngle| (symmetric)',
+          abs(last[dcol['leftAngle']] - last[dcol['rightAngle']]), 0, 0.5)
     for tdir in ('0.025', '0.05'):
         ppath = os.path.join(case, 'postProcessing', 'mound', tdir,
                              'profile.dat')
