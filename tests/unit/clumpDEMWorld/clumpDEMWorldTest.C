@@ -1,0 +1,423 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: unit tests of the clumpDEM world: rigidity, conservation,
+  2D plane, restart, neighbour search, sub-stepping, input checks.
+\*---------------------------------------------------------------------------*/
+
+#include "clumpDEMTestTools.H"
+#include <gtest/gtest.h>
+#include <random>
+#include <sstream>
+
+using namespace clumpDEMTest;
+
+namespace
+{
+
+//- Blocks of several shapes in a box [0, L]^nDim with random velocities;
+//  mu, e given; gravity g (y)
+std::unique_ptr<world> boxOfBlocks
+(
+    int nDim, const std::string& law, double mu, double e, double g,
+    int nPerSide, unsigned seed = 1
+)
+{
+    settings s;
+    s.nDim = nDim;
+    s.depth = 0.02;
+    s.gravity = vector(0, -g, 0);
+    s.contactModel = law;
+    s.referenceVelocity = 1;
+    auto w = std::make_unique<world>(s);
+    w->addMaterial(makeMaterial(2500, 5e7, 0.25, mu, e));
+    const double r = 0.01;
+    w->addShape(shape::named("square2x2", r, 1.5*r, 0, "sq", nDim, s.depth));
+    w->addShape(shape::named("cross", r, 1.6*r, 0, "cr", nDim, s.depth));
+    w->addShape(shape::named("triangle", r, 0, 0, "tr", nDim, s.depth));
+    const double spacing = 0.07, L = spacing*nPerSide;
+    for (int d = 0; d < nDim; ++d)
+    {
+        vector n = vector::Zero();
+        n[d] = 1;
+        w->addWall({"lo" + std::to_string(d), vector::Zero(), n});
+        w->addWall({"hi" + std::to_string(d), L*n, -n});
+    }
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int k = 0;
+    const int nz = nDim == 3 ? nPerSide : 1;
+    for (int iz = 0; iz < nz; ++iz)
+    for (int iy = 0; iy < nPerSide; ++iy)
+    for (int ix = 0; ix < nPerSide; ++ix)
+    {
+        const vector x
+        (
+            (ix + 0.5)*spacing, (iy + 0.5)*spacing,
+            nDim == 3 ? (iz + 0.5)*spacing : 0
+        );
+        quaternion q;
+        vector v(u(gen), u(gen), nDim == 3 ? u(gen) : 0), om;
+        if (nDim == 2)
+        {
+            q = quaternion(Eigen::AngleAxisd(pi*u(gen), vector::UnitZ()));
+            om = vector(0, 0, 20*u(gen));
+        }
+        else
+        {
+            q = quaternion(Eigen::AngleAxisd(pi*u(gen), vector(u(gen), u(gen), u(gen)).normalized()));
+            om = 20*vector(u(gen), u(gen), u(gen));
+        }
+        w->addBlock(k++ % 3, 0, x, q, v, om);
+    }
+    w->check();
+    return w;
+}
+
+vector linearMomentum(const world& w)
+{
+    vector p = vector::Zero();
+    for (int b = 0; b < w.nBlocks(); ++b) p += w.blockAt(b).mass*w.blockAt(b).v;
+    return p;
+}
+
+//- Angular momentum about the origin; scale: sum of the magnitudes of the
+//  parts (the round-off reference)
+vector angularMomentum(const world& w, double* scale = nullptr)
+{
+    vector L = vector::Zero();
+    if (scale) *scale = 0;
+    for (int b = 0; b < w.nBlocks(); ++b)
+    {
+        const world::block& k = w.blockAt(b);
+        const tensor R = k.q.toRotationMatrix();
+        const vector orbital = k.x.cross(k.mass*k.v);
+        const vector spin = R*(k.inertiaBody*(R.transpose()*k.omega));
+        L += orbital + spin;
+        if (scale) *scale += orbital.norm() + spin.norm();
+    }
+    return L;
+}
+
+std::string message(const std::function<void()>& f)
+{
+    try { f(); } catch (const inputError& e) { return e.what(); }
+    return "no error";
+}
+
+}
+
+
+TEST(clumpDEMWorld, blocksStayRigid)
+{
+    for (int nDim : {2, 3})
+    {
+        auto w = boxOfBlocks(nDim, "hertzMindlin", 0.5, 0.5, 9.81, 3);
+        std::vector<std::vector<double>> d0(w->nBlocks());
+        for (int b = 0; b < w->nBlocks(); ++b)
+        {
+            const int ne = int(w->shapeOf(b).elements().size());
+            for (int i = 0; i < ne; ++i)
+            for (int j = i + 1; j < ne; ++j)
+            {
+                d0[b].push_back((w->elementCentre(b, i) - w->elementCentre(b, j)).norm());
+            }
+        }
+        long steps = 0;
+        for (int s = 0; s < 100; ++s) { w->advance(2e-3); steps += w->lastSubSteps(); }
+        EXPECT_GT(steps, 1000);
+        EXPECT_GT(w->contactEvaluations(), 1000);
+        double worst = 0;
+        for (int b = 0; b < w->nBlocks(); ++b)
+        {
+            const int ne = int(w->shapeOf(b).elements().size());
+            int k = 0;
+            for (int i = 0; i < ne; ++i)
+            for (int j = i + 1; j < ne; ++j)
+            {
+                const double d = (w->elementCentre(b, i) - w->elementCentre(b, j)).norm();
+                worst = std::max(worst, std::abs(d - d0[b][k])/d0[b][k]);
+                ++k;
+            }
+            EXPECT_NEAR(w->blockAt(b).q.norm(), 1, 1e-14);
+        }
+        EXPECT_LT(worst, 1e-13) << nDim << "D";
+    }
+}
+
+
+TEST(clumpDEMWorld, energyConservedUndampedFrictionless)
+{
+    // e = 1, mu = 0, no gravity: kinetic + elastic energy conserved by the
+    // velocity Verlet integration to O(h^2): bound 2e-4 relative over 0.5 s
+    for (const std::string law : {"linearSpringDashpot", "hertzMindlin"})
+    {
+        for (int nDim : {2, 3})
+        {
+            auto w = boxOfBlocks(nDim, law, 0, 1, 0, 3, 7);
+            const double E0 = w->kineticEnergy() + w->elasticEnergy();
+            double worst = 0;
+            for (int s = 0; s < 250; ++s)
+            {
+                w->advance(2e-3);
+                const double E = w->kineticEnergy() + w->elasticEnergy();
+                worst = std::max(worst, std::abs(E - E0)/E0);
+            }
+            EXPECT_GT(w->contactEvaluations(), 1000);
+            EXPECT_LT(worst, 2e-4) << law << ' ' << nDim << "D";
+        }
+    }
+}
+
+
+TEST(clumpDEMWorld, momentumConservedInBlockCollision)
+{
+    // Two tumbling 3D clumps with friction and damping, no walls/gravity:
+    // linear and angular momentum (about the origin) to round-off
+    settings s;
+    s.gravity = vector::Zero();
+    world w(s);
+    w.addMaterial(makeMaterial(2500, 1e7, 0.25, 0.6, 0.3));
+    w.addShape(shape::named("cross", 0.01, 0.015, 0, "cr", 3, 1));
+    w.addShape(shape::named("plate", 0.01, 0.012, 4, "pl", 3, 1));
+    w.addBlock(0, 0, vector(-0.03, 0.002, 0.001), quaternion(Eigen::AngleAxisd(0.3, vector(1, 2, 3).normalized())), vector(1, 0.1, 0), vector(5, -3, 8));
+    w.addBlock(1, 0, vector(0.03, -0.003, 0), quaternion(Eigen::AngleAxisd(1.1, vector(0, 1, 1).normalized())), vector(-1.5, 0, 0.2), vector(-2, 9, 1));
+    w.check();
+    double scale = 0;
+    const vector p0 = linearMomentum(w), L0 = angularMomentum(w, &scale);
+    long long ev = 0;
+    for (int i = 0; i < 100; ++i) w.advance(1e-3);
+    ev = w.contactEvaluations();
+    EXPECT_GT(ev, 100) << "the blocks must collide";
+    const vector p1 = linearMomentum(w), L1 = angularMomentum(w);
+    EXPECT_LT((p1 - p0).norm(), 1e-14*p0.norm() + 1e-18);
+    // round-off of ~1e4 sub-steps, each converting omega <-> L
+    EXPECT_LT((L1 - L0).norm(), 1e-11*scale);
+    std::cout << "linear momentum change " << (p1 - p0).norm()/p0.norm()
+        << ", angular " << (L1 - L0).norm()/scale << " (relative)\n";
+    // and the collision did change the individual momenta
+    EXPECT_GT((w.blockAt(0).v - vector(1, 0.1, 0)).norm(), 0.1);
+}
+
+
+TEST(clumpDEMWorld, twoDimensionalRunStaysInPlane)
+{
+    auto w = boxOfBlocks(2, "linearSpringDashpot", 0.5, 0.3, 9.81, 4);
+    for (int s = 0; s < 50; ++s) w->advance(2e-3);
+    for (int b = 0; b < w->nBlocks(); ++b)
+    {
+        const world::block& k = w->blockAt(b);
+        EXPECT_EQ(k.x.z(), 0);
+        EXPECT_EQ(k.v.z(), 0);
+        EXPECT_EQ(k.omega.x(), 0);
+        EXPECT_EQ(k.omega.y(), 0);
+        EXPECT_EQ(k.q.x(), 0);
+        EXPECT_EQ(k.q.y(), 0);
+        EXPECT_EQ(k.fContact.z(), 0);
+        EXPECT_EQ(k.tContact.x(), 0);
+        for (int e = 0; e < int(w->shapeOf(b).elements().size()); ++e)
+        {
+            EXPECT_EQ(w->elementCentre(b, e).z(), 0);
+        }
+    }
+}
+
+
+TEST(clumpDEMWorld, restartIsBitIdentical)
+{
+    for (int nDim : {2, 3})
+    {
+        for (const std::string law : {"linearSpringDashpot", "hertzMindlin"})
+        {
+            auto a = boxOfBlocks(nDim, law, 0.5, 0.4, 9.81, 3);
+            auto b = boxOfBlocks(nDim, law, 0.5, 0.4, 9.81, 3);
+            for (int s = 0; s < 150; ++s) a->advance(2e-3);
+            std::stringstream state;
+            a->write(state);
+            b->read(state);
+            ASSERT_GT(b->nContacts(), 0) << "histories must be carried";
+            for (int s = 0; s < 40; ++s)
+            {
+                a->setExternal(0, vector(0.01, 0, 0), vector(0, 0, 1e-4));
+                b->setExternal(0, vector(0.01, 0, 0), vector(0, 0, 1e-4));
+                a->advance(2e-3);
+                b->advance(2e-3);
+            }
+            std::ostringstream sa, sb;
+            a->write(sa);
+            b->write(sb);
+            EXPECT_EQ(sa.str(), sb.str()) << nDim << "D " << law;
+            for (int k = 0; k < a->nBlocks(); ++k)
+            {
+                EXPECT_EQ(a->blockAt(k).x, b->blockAt(k).x);
+                EXPECT_EQ(a->blockAt(k).omega, b->blockAt(k).omega);
+            }
+        }
+    }
+    // A state of another world is refused
+    auto a = boxOfBlocks(2, "linearSpringDashpot", 0.5, 0.4, 9.81, 3);
+    auto c = boxOfBlocks(2, "linearSpringDashpot", 0.5, 0.4, 9.81, 2);
+    std::stringstream state;
+    a->write(state);
+    EXPECT_NE(message([&]{ c->read(state); }).find("nBlocks"), std::string::npos);
+}
+
+
+TEST(clumpDEMWorld, cellListFindsAllContacts)
+{
+    // Dense random 2D and 3D piles: number of contacts = brute force count
+    for (int nDim : {2, 3})
+    {
+        auto w = boxOfBlocks(nDim, "linearSpringDashpot", 0.3, 0.3, 9.81, 4, 3);
+        for (int s = 0; s < 200; ++s) w->advance(2e-3);
+        int brute = 0;
+        for (int a = 0; a < w->nBlocks(); ++a)
+        {
+            const auto& ea = w->shapeOf(a).elements();
+            for (int i = 0; i < int(ea.size()); ++i)
+            {
+                const vector pa = w->elementCentre(a, i);
+                for (const wall& wl : w->walls())
+                {
+                    if ((pa - wl.point).dot(wl.normal) < ea[i].radius) ++brute;
+                }
+                for (int b = a + 1; b < w->nBlocks(); ++b)
+                {
+                    const auto& eb = w->shapeOf(b).elements();
+                    for (int j = 0; j < int(eb.size()); ++j)
+                    {
+                        if ((pa - w->elementCentre(b, j)).norm() < ea[i].radius + eb[j].radius) ++brute;
+                    }
+                }
+            }
+        }
+        EXPECT_GT(brute, 10);
+        EXPECT_EQ(w->nContacts(), brute) << nDim << "D";
+    }
+}
+
+
+TEST(clumpDEMWorld, restingBlockContactForceBalancesWeight)
+{
+    // fContact = mean over the sub-steps: a settled block on the floor
+    // carries its weight; the fixed block does not move
+    settings s;
+    s.nDim = 2;
+    s.depth = 0.05;
+    world w(s);
+    w.addMaterial(makeMaterial(2400, 1e8, 0.2, 0.5, 0.2));
+    w.addShape(shape::named("square2x2", 0.01, 0, 0, "sq", 2, 0.05));
+    w.addWall({"floor", vector::Zero(), vector(0, 1, 0)});
+    w.addBlock(0, 0, vector(0, 0.0201, 0), identity(), vector::Zero(), vector::Zero());
+    w.addBlock(0, 0, vector(0.2, 0.1, 0), identity(), vector::Zero(), vector::Zero());
+    w.blockAt(1).fixed = true;
+    for (int i = 0; i < 300; ++i) w.advance(1e-3);
+    const world::block& k = w.blockAt(0);
+    EXPECT_NEAR(k.fContact.y(), -k.mass*s.gravity.y(), 1e-6*k.mass*9.81);
+    EXPECT_NEAR(k.fContact.x(), 0, 1e-9*k.mass*9.81);
+    EXPECT_GT(w.lastSubSteps(), 1);
+    EXPECT_EQ(w.blockAt(1).x, vector(0.2, 0.1, 0));
+    // an external force is held over the step: pushes the block up
+    w.setExternal(0, -3*k.mass*s.gravity, vector::Zero());
+    w.advance(1e-2);
+    EXPECT_NEAR(w.blockAt(0).v.y(), 2*9.81*1e-2, 0.2*9.81*1e-2);
+}
+
+
+TEST(clumpDEMWorld, stableStepUsesEffectiveMassAndWarns)
+{
+    settings s;
+    s.nDim = 2;
+    s.fixedStep = 1;     // far above the stable step
+    world w(s);
+    w.addMaterial(makeMaterial(2400, 1e9, 0.2, 0.5, 0.5));
+    w.addShape(shape::named("plate", 0.01, 0, 6, "long", 2, 1));
+    w.addWall({"floor", vector::Zero(), vector(0, 1, 0)});
+    w.addBlock(0, 0, vector(0, 0.5, 0), identity(), vector::Zero(), vector::Zero());
+    std::string warned;
+    w.setWarningHandler([&](const std::string& m) { warned = m; });
+    w.advance(1e-3);
+    EXPECT_NE(warned.find("fixedStep"), std::string::npos);
+    // Effective mass of an end element of the plate: below the block mass
+    const world::block& k = w.blockAt(0);
+    const double r = w.shapeOf(0).boundingRadius();
+    const double mEff = 1/(1/k.mass + r*r/k.inertiaBody(2, 2));
+    EXPECT_LT(mEff, 0.5*k.mass);
+    // stableStep = stepFraction pi sqrt(mEff/k) with k of the block mass
+    const double E = 1e9/(1 - 0.04), R = 0.01;
+    const double kn = 16.0/15.0*std::sqrt(R)*E*std::pow(15*k.mass/(16*std::sqrt(R)*E), 0.2);
+    EXPECT_NEAR(w.stableStep(), 0.02*pi*std::sqrt(mEff/kn), 1e-12*w.stableStep());
+}
+
+
+TEST(clumpDEMWorld, badInputThrowsNamingTheEntry)
+{
+    settings s;
+    s.nDim = 2;
+    world w(s);
+    EXPECT_NE(message([&]{ w.addMaterial(makeMaterial(-1, 1e9, 0.2, 0.5, 0.5, "rock")); }).find("material rock: entry density"), std::string::npos);
+    EXPECT_NE(message([&]{ w.addMaterial(makeMaterial(1, 1e9, 0.5, 0.5, 0.5, "rock")); }).find("poissonRatio"), std::string::npos);
+    EXPECT_NE(message([&]{ w.addMaterial(makeMaterial(1, 1e9, -1, 0.5, 0.5, "rock")); }).find("poissonRatio"), std::string::npos);
+    EXPECT_NE(message([&]{ w.addMaterial(makeMaterial(1, 1e9, 0.2, -0.1, 0.5, "rock")); }).find("friction"), std::string::npos);
+    EXPECT_NE(message([&]{ w.addMaterial(makeMaterial(1, 1e9, 0.2, 0.1, 0, "rock")); }).find("restitution"), std::string::npos);
+    EXPECT_NE(message([&]{ w.addMaterial(makeMaterial(1, 1e9, 0.2, 0.1, 1.1, "rock")); }).find("restitution"), std::string::npos);
+    EXPECT_NE(message([&]{ w.addMaterial(makeMaterial(1, 0, 0.2, 0.1, 0.5, "rock")); }).find("youngsModulus"), std::string::npos);
+
+    settings bad = s;
+    bad.contactModel = "glue";
+    EXPECT_NE(message([&]{ world x(bad); }).find("unknown law glue"), std::string::npos);
+    bad = s;
+    bad.youngsModulusScale = 2;
+    EXPECT_NE(message([&]{ world x(bad); }).find("youngsModulusScale"), std::string::npos);
+
+    w.addMaterial(makeMaterial(2400, 1e9, 0.2, 0.5, 0.5));
+    w.addShape(shape::named("plate", 0.01, 0, 3, "pl", 2, 1));
+    w.addWall({"floor", vector::Zero(), vector(0, 1, 0)});
+    w.addBlock(0, 0, vector(0, 0.1, 0), identity(), vector::Zero(), vector::Zero());
+    w.addBlock(0, 0, vector(0.07, 0.1, 0), identity(), vector::Zero(), vector::Zero());
+    w.check();
+    // Overlap beyond the tolerance: both blocks and elements named
+    w.addBlock(0, 0, vector(0.065, 0.11, 0), identity(), vector::Zero(), vector::Zero());
+    const std::string m = message([&]{ w.check(); });
+    EXPECT_NE(m.find("blocks 1 and 2 overlap"), std::string::npos) << m;
+    EXPECT_NE(m.find("element 0 of block 1 and element 0 of block 2"), std::string::npos) << m;
+
+    world w2(s);
+    w2.addMaterial(makeMaterial(2400, 1e9, 0.2, 0.5, 0.5));
+    w2.addShape(shape::named("plate", 0.01, 0, 3, "pl", 2, 1));
+    w2.addWall({"floor", vector::Zero(), vector(0, 1, 0)});
+    w2.addBlock(0, 0, vector(0, 0.005, 0), identity(), vector::Zero(), vector::Zero());
+    const std::string m2 = message([&]{ w2.check(); });
+    EXPECT_NE(m2.find("block 0 element 0"), std::string::npos) << m2;
+    EXPECT_NE(m2.find("outside wall floor"), std::string::npos) << m2;
+
+    EXPECT_NE(message([&]{ w2.addBlock(3, 0, vector::Zero(), identity(), vector::Zero(), vector::Zero()); }).find("shape index 3"), std::string::npos);
+    EXPECT_NE(message([&]{ w2.addBlock(0, 0, vector::Zero(), quaternion(Eigen::AngleAxisd(1, vector::UnitX())), vector::Zero(), vector::Zero()); }).find("rotation about z"), std::string::npos);
+    EXPECT_NE(message([&]{ w2.addWall({"tilted", vector::Zero(), vector(0, 1, 1)}); }).find("wall tilted"), std::string::npos);
+}
+
+
+TEST(clumpDEMWorld, reducedModulusLowersSubSteps)
+{
+    // youngsModulusScale s: contact time ~ s^-0.4, restitution unchanged
+    double steps[2];
+    double reb[2];
+    const double scales[2] = {1, 0.01};
+    for (int i = 0; i < 2; ++i)
+    {
+        settings s;
+        s.gravity = vector::Zero();
+        s.youngsModulusScale = scales[i];
+        world w(s);
+        w.addMaterial(makeMaterial(2500, 3e10, 0.2, 0, 0.5));
+        w.addShape(shape("ball", {{vector::Zero(), 0.01}}));
+        w.addWall({"floor", vector::Zero(), vector(0, 1, 0)});
+        w.addBlock(0, 0, vector(0, 0.0101, 0), identity(), vector(0, -1, 0), vector::Zero());
+        steps[i] = 1/w.stableStep();
+        for (int k = 0; k < 100; ++k) w.advance(1e-4);
+        reb[i] = w.blockAt(0).v.y();
+    }
+    EXPECT_NEAR(steps[0]/steps[1], std::pow(100.0, 0.4), 1e-9*steps[0]/steps[1]);
+    // Same dimensionless contact: same rebound; the default stepFraction
+    // (0.02, 50 sub-steps per contact) gives e to about 1%
+    EXPECT_NEAR(reb[0], reb[1], 1e-4);
+    EXPECT_NEAR(reb[0], 0.5, 0.01);
+}
