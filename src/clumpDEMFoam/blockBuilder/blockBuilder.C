@@ -33,8 +33,7 @@ scalar positiveEntry(const dictionary& d, const word& key)
     if (!(v > 0))
     {
         FatalIOErrorInFunction(d)
-            << "entry " << key << " = " << v << " must be > 0" << nl
-            << "    in file " << d.name() << exit(FatalIOError);
+            << "entry " << key << " = " << v << " must be > 0" << exit(FatalIOError);
     }
     return v;
 }
@@ -95,16 +94,14 @@ clumpDEM::settings Foam::blockBuilder::readSettings
     {
         FatalIOErrorInFunction(d)
             << "unknown contactModel " << s.contactModel
-            << "; valid: linearSpringDashpot hertzMindlin" << nl
-            << "    in file " << d.name() << exit(FatalIOError);
+            << "; valid: linearSpringDashpot hertzMindlin" << exit(FatalIOError);
     }
     if (s.youngsModulusScale > 1 || s.fixedStep < 0)
     {
         FatalIOErrorInFunction(d)
             << "youngsModulusScale " << s.youngsModulusScale
             << " must be in (0, 1], fixedStep " << s.fixedStep
-            << " must be >= 0" << nl
-            << "    in file " << d.name() << exit(FatalIOError);
+            << " must be >= 0" << exit(FatalIOError);
     }
     return s;
 }
@@ -124,8 +121,7 @@ std::vector<clumpDEM::wall> Foam::blockBuilder::readWalls() const
         {
             FatalIOErrorInFunction(*wallsDict)
                 << "walls: entry " << e.keyword()
-                << " is not a dictionary { point (..); normal (..); }" << nl
-                << "    in file " << wallsDict->name() << exit(FatalIOError);
+                << " is not a dictionary { point (..); normal (..); }" << exit(FatalIOError);
         }
         const dictionary& d = e.dict();
         const vector p = d.get<vector>("point");
@@ -133,8 +129,7 @@ std::vector<clumpDEM::wall> Foam::blockBuilder::readWalls() const
         if (mag(n) < VSMALL)
         {
             FatalIOErrorInFunction(d)
-                << "wall " << e.keyword() << ": normal is zero" << nl
-                << "    in file " << d.name() << exit(FatalIOError);
+                << "wall " << e.keyword() << ": normal is zero" << exit(FatalIOError);
         }
         clumpDEM::wall wl;
         wl.name = e.keyword();
@@ -177,8 +172,7 @@ void Foam::blockBuilder::addMaterials(clumpDEM::world& w)
     if (materials_.empty())
     {
         FatalIOErrorInFunction(mats)
-            << "no materials given" << nl
-            << "    in file " << mats.name() << exit(FatalIOError);
+            << "no materials given" << exit(FatalIOError);
     }
 }
 
@@ -196,8 +190,7 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
         if (list.empty())
         {
             FatalIOErrorInFunction(d)
-                << "shape " << name << " has no elements" << nl
-                << "    in file " << d.name() << exit(FatalIOError);
+                << "shape " << name.c_str() << " has no elements" << exit(FatalIOError);
         }
         std::vector<clumpDEM::element> elements;
         for (const FixedList<scalar, 4>& e : list)
@@ -205,10 +198,9 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
             if (nDim_ == 2 && e[2] != 0)
             {
                 FatalIOErrorInFunction(d)
-                    << "shape " << name << ": element (" << e[0] << ' '
+                    << "shape " << name.c_str() << ": element (" << e[0] << ' '
                     << e[1] << ' ' << e[2] << ' ' << e[3] << ") has z offset "
-                    << e[2] << " in a 2D case (must be 0)" << nl
-                    << "    in file " << d.name() << exit(FatalIOError);
+                    << e[2] << " in a 2D case (must be 0)" << exit(FatalIOError);
             }
             elements.push_back
             (
@@ -242,9 +234,8 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
             if (n < 1)
             {
                 FatalIOErrorInFunction(d)
-                    << "shape " << name << ": nElements " << n
-                    << " must be >= 1 (a block with no elements)" << nl
-                    << "    in file " << d.name() << exit(FatalIOError);
+                    << "shape " << name.c_str() << ": nElements " << n
+                    << " must be >= 1 (a block with no elements)" << exit(FatalIOError);
             }
         }
         return callDEM
@@ -261,9 +252,8 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
     }
 
     FatalIOErrorInFunction(d)
-        << "shape " << name << ": unknown type " << type
-        << "; valid: plate square triangle cross elements" << nl
-        << "    in file " << d.name() << exit(FatalIOError);
+        << "shape " << name.c_str() << ": unknown type " << type
+        << "; valid: plate square triangle cross elements" << exit(FatalIOError);
 
     return clumpDEM::shape(name, {}, nDim_, depth_);
 }
@@ -286,8 +276,7 @@ void Foam::blockBuilder::addShapes(clumpDEM::world& w)
     if (shapes_.empty())
     {
         FatalIOErrorInFunction(shapesDict)
-            << "no shapes given" << nl
-            << "    in file " << shapesDict.name() << exit(FatalIOError);
+            << "no shapes given" << exit(FatalIOError);
     }
 }
 
@@ -305,8 +294,7 @@ Foam::label Foam::blockBuilder::lookupIndex
     {
         FatalIOErrorInFunction(d)
             << "unknown " << key << " " << name << "; known: "
-            << table.sortedToc() << nl
-            << "    in file " << d.name() << exit(FatalIOError);
+            << table.sortedToc() << exit(FatalIOError);
     }
     return *iter;
 }
@@ -324,15 +312,13 @@ clumpDEM::quaternion Foam::blockBuilder::readOrientation
         if (q.norm() < VSMALL)
         {
             FatalIOErrorInFunction(d)
-                << "quaternion is zero" << nl
-                << "    in file " << d.name() << exit(FatalIOError);
+                << "quaternion is zero" << exit(FatalIOError);
         }
         q.normalize();
         if (nDim_ == 2 && (mag(q.x()) > SMALL || mag(q.y()) > SMALL))
         {
             FatalIOErrorInFunction(d)
-                << "2D case: the quaternion must rotate about z only" << nl
-                << "    in file " << d.name() << exit(FatalIOError);
+                << "2D case: the quaternion must rotate about z only" << exit(FatalIOError);
         }
         return q;
     }
@@ -342,14 +328,12 @@ clumpDEM::quaternion Foam::blockBuilder::readOrientation
     if (mag(axis) < VSMALL)
     {
         FatalIOErrorInFunction(d)
-            << "axis is zero" << nl
-            << "    in file " << d.name() << exit(FatalIOError);
+            << "axis is zero" << exit(FatalIOError);
     }
     if (nDim_ == 2 && (mag(axis.x()) > SMALL || mag(axis.y()) > SMALL))
     {
         FatalIOErrorInFunction(d)
-            << "2D case: the rotation axis must be z, not " << axis << nl
-            << "    in file " << d.name() << exit(FatalIOError);
+            << "2D case: the rotation axis must be z, not " << axis << exit(FatalIOError);
     }
     return clumpDEM::quaternion
     (
@@ -496,9 +480,8 @@ void Foam::blockBuilder::addBlocks
         if (!err.empty())
         {
             FatalIOErrorInFunction(dict_)
-                << name << " (shape " << blocks[bi].get<word>("shape")
-                << ", position " << str(it.x) << "): " << err.c_str() << nl
-                << "    in file " << dict_.name() << exit(FatalIOError);
+                << name.c_str() << " (shape " << blocks[bi].get<word>("shape")
+                << ", position " << str(it.x).c_str() << "): " << err.c_str() << exit(FatalIOError);
         }
         const int b = callDEM
         (
@@ -557,8 +540,7 @@ void Foam::blockBuilder::generate
     {
         FatalIOErrorInFunction(d)
             << "generate: number " << number << " and maxAttempts "
-            << maxAttempts << " must be >= 1" << nl
-            << "    in file " << d.name() << exit(FatalIOError);
+            << maxAttempts << " must be >= 1" << exit(FatalIOError);
     }
     for (direction c = 0; c < 3; ++c)
     {
@@ -566,8 +548,7 @@ void Foam::blockBuilder::generate
         {
             FatalIOErrorInFunction(d)
                 << "generate: boxMin " << boxMin << " is not below boxMax "
-                << boxMax << nl
-                << "    in file " << d.name() << exit(FatalIOError);
+                << boxMax << exit(FatalIOError);
         }
     }
 
@@ -638,8 +619,7 @@ void Foam::blockBuilder::generate
             << " blocks without overlap in " << attempt << " attempts"
             << " (maxAttempts " << maxAttempts << ") inside boxMin " << boxMin
             << " boxMax " << boxMax << "; last rejection: "
-            << lastError.c_str() << nl
-            << "    in file " << d.name() << exit(FatalIOError);
+            << lastError.c_str() << exit(FatalIOError);
     }
 }
 
@@ -686,7 +666,7 @@ void Foam::blockBuilder::build
     {
         FatalIOErrorInFunction(dict_)
             << "no blocks: give a blocks list and/or a generate dictionary"
-            << nl << "    in file " << dict_.name() << exit(FatalIOError);
+            << exit(FatalIOError);
     }
 
     callDEM(dict_, "check of the initial blocks", [&]{ w.check(); });

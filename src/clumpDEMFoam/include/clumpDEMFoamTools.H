@@ -46,9 +46,11 @@ auto callDEM(const dictionary& d, const std::string& what, Func f)
     }
     catch (const clumpDEM::inputError& e)
     {
+        // The core's message names the item already; else prefix it
+        const std::string msg(e.what());
         FatalIOErrorInFunction(d)
-            << what.c_str() << ": " << e.what() << nl
-            << "    in file " << d.name() << exit(FatalIOError);
+            << (msg.find(what) == std::string::npos ? what + ": " : "").c_str()
+            << msg.c_str() << exit(FatalIOError);
         throw;
     }
 }

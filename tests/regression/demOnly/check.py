@@ -8,7 +8,7 @@ PASS/FAIL lines that name the quantity, its value and the allowed range.
     check.py impact   case R V rho E nu scale e law nDim depth
     check.py slide    case theta mu g
     check.py stick    case theta
-    check.py pile     case xmin xmax ymin ymax R rho E nu scale depth V
+    check.py pile     case xmin xmax ymin ymax R rho E nu scale depth V nEl
     check.py restart  caseA caseB time
 
 The analytic values (method.md section 5), for a contact of an element of
@@ -173,8 +173,12 @@ def checkStick(case, theta):
            0, 1e-4)
 
 
-def checkPile(case, xmin, xmax, ymin, ymax, R, rho, E, nu, scale, depth, V):
-    """Pile at rest inside the box; overlaps within the static bound"""
+def checkPile(case, xmin, xmax, ymin, ymax, R, rho, E, nu, scale, depth, V,
+              nEl):
+    """Pile at rest inside the box; overlaps within the static bound:
+    no contact carries more than the weight W of all blocks, so no overlap
+    exceeds W/k of the softest contact (element-element of two blocks of
+    nEl touching elements, the Hertz-matched linear spring at V)"""
     tab = table(case)
     tEnd = max(d[-1, 0] for d in tab.values())
     vMax = 0
@@ -202,9 +206,9 @@ def checkPile(case, xmin, xmax, ymin, ymax, R, rho, E, nu, scale, depth, V):
     mEl = elementMass(R, rho, 2, depth)
     Es = scale*E/(1 - nu*nu)/2        # two equal elements
     Rs = R/2
-    ms = 4*mEl/2                      # two plates of 4 elements
+    ms = nEl*mEl/2                    # two blocks of nEl touching elements
     k = 16/15*math.sqrt(Rs)*Es*(15*ms*V*V/(16*math.sqrt(Rs)*Es))**0.2
-    W = nBlocks*4*mEl*9.81
+    W = nBlocks*nEl*mEl*9.81
     bound = W/k
     report("%s: max overlap at rest [m]" % case, overlaps[-1], 0, bound)
     report("%s: max overlap at rest / radius" % case, overlaps[-1]/R,
@@ -238,7 +242,7 @@ if __name__ == "__main__":
     elif cmd == "stick":
         checkStick(args[0], float(args[1]))
     elif cmd == "pile":
-        checkPile(args[0], *map(float, args[1:12]))
+        checkPile(args[0], *map(float, args[1:13]))
     elif cmd == "restart":
         checkRestart(*args[:3])
     else:
