@@ -49,7 +49,7 @@ Usage
         libs            ("libblockFunctionObjects.so");
         writeControl    timeStep;
         writeInterval   1;
-        rhoLiquid       1000;
+        // rhoLiquid    1000;   // default: constant/transportProperties rho
         // referenceBlock 0;  lengthScale 0.04;  velocityScale automatic;
         // blocks       (0 3 7);
     }
@@ -60,7 +60,7 @@ Usage
         Property       | Description                        | Required | Default
         type           | type name: blockKinematics         | yes      |
         libs           | libblockFunctionObjects.so         | yes      |
-        rhoLiquid      | liquid density [kg/m3]             | yes      |
+        rhoLiquid      | liquid density [kg/m3]   | no | rho of constant/transportProperties
         referenceBlock | block that defines L, rho_p, W      | no       | 0
         lengthScale    | L [m] or automatic                 | no       | automatic
         velocityScale  | U [m/s] or automatic               | no       | automatic

@@ -27,8 +27,8 @@ Foam::functionObjects::blockScales::blockScales()
 
 void Foam::functionObjects::blockScales::read(const dictionary& dict)
 {
-    rhoLiquid_ = dict.get<scalar>("rhoLiquid");
-    if (!(rhoLiquid_ > 0))
+    rhoLiquid_ = -1;
+    if (dict.readIfPresent("rhoLiquid", rhoLiquid_) && !(rhoLiquid_ > 0))
     {
         FatalIOErrorInFunction(dict)
             << "Entry rhoLiquid: must be > 0, got " << rhoLiquid_
@@ -112,6 +112,32 @@ void Foam::functionObjects::blockScales::update
 {
     g_ = gravity(mesh);
     magG_ = mag(g_);
+
+    if (!(rhoLiquid_ > 0))
+    {
+        // The liquid density of the case: constant/transportProperties rho
+        const IOobject io
+        (
+            "transportProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        const IOdictionary* registered =
+            mesh.findObject<IOdictionary>("transportProperties");
+        const IOdictionary tp
+        (
+            registered ? IOdictionary(*registered) : IOdictionary(io)
+        );
+        if (!tp.readIfPresent("rho", rhoLiquid_) || !(rhoLiquid_ > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry rhoLiquid missing, and no positive rho in "
+                << tp.objectPath() << exit(FatalIOError);
+        }
+    }
 
     const clumpDEM::world& w = blocks.world();
     if (referenceBlock_ < 0 || referenceBlock_ >= w.nBlocks())

@@ -19,7 +19,8 @@ Description
     elements from its centre of mass (x_e element offsets in the shape's
     frame, r_e radii); for a plate of n discs of radius r at spacing a:
     (n - 1) a + 2 r.  rho_p the reference block's material density, rho_l
-    the liquid density (entry rhoLiquid), g from the database ("g") or
+    the liquid density (entry rhoLiquid, default the entry rho of
+    constant/transportProperties, as blockSettlingFoam reads it), g from the database ("g") or
     constant/g.  W is the submerged weight of the reference block (V_b the
     shape's union volume; in 2D area x depth, the same depth as the DEM's
     forces), the scale of the forces.  L and U can be given instead
@@ -28,7 +29,7 @@ Description
     Entries (in the dictionary of the function object that uses it):
     \table
         Property       | Description                      | Required | Default
-        rhoLiquid      | liquid density [kg/m3]           | yes      |
+        rhoLiquid      | liquid density [kg/m3]           | no  | rho of constant/transportProperties
         referenceBlock | block whose shape/material set L, rho_p | no | 0
         lengthScale    | L [m] instead of the automatic one | no     | automatic
         velocityScale  | U [m/s] instead of the automatic one | no   | automatic

@@ -127,7 +127,7 @@ bool Foam::functionObjects::depositProfile::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    withScales_ = dict.found("rhoLiquid");
+    withScales_ = dict.getOrDefault<bool>("scales", true);
     if (withScales_)
     {
         scales_.read(dict);

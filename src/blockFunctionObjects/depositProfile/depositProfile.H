@@ -37,8 +37,8 @@ Description
         Time nBlocks nAtRest nInMound peakHeight peakPosition footprintLeft
         footprintRight width leftAngle rightAngle reposeAngle
     (nInMound: blocks at rest with an element centre in the footprint;
-    lengths in m, angles in degrees) with the scales (blockScales, when
-    rhoLiquid is given) in the header, and at each write time the envelope
+    lengths in m, angles in degrees) with the scales (blockScales, unless
+    "scales no;") in the header, and at each write time the envelope
     in postProcessing/<name>/<time>/profile.dat: s H sStar HStar (Star: /L).
 
 Usage
@@ -54,7 +54,7 @@ Usage
         up              (0 1 0);        // default: -g/|g|
         direction       (1 0 0);
         resolution      0.001;          // [m]
-        rhoLiquid       1000;           // for L in the header (optional)
+        // rhoLiquid    1000;   // default: constant/transportProperties rho
     }
     \endverbatim
 
@@ -70,7 +70,8 @@ Usage
         resolution | envelope sample spacing [m]             | no       | min radius/4
         gap        | footprint gaps bridged [m]              | no       | resolution
         fitRange   | heights of the flank fit / peak         | no       | (0.2 0.8)
-        rhoLiquid  | liquid density, to write L, U (blockScales) | no   |
+        scales     | write L, U, T, W (blockScales) in the header | no | yes
+        rhoLiquid  | liquid density [kg/m3] (blockScales)    | no | transportProperties rho
     \endtable
     and the writeFile entries and the usual function object controls.
 
@@ -122,7 +123,7 @@ class depositProfile
         scalar gap_;            // < 0: = resolution
         scalar fitLow_, fitHigh_;
 
-        //- Scales, when rhoLiquid is given
+        //- Scales, unless "scales no"
         bool withScales_;
         blockScales scales_;
         bool scalesSet_;
