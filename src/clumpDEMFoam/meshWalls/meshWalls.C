@@ -6,6 +6,10 @@
 #include "wallPolyPatch.H"
 #include "wordRes.H"
 #include "SubField.H"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
 #include "Pstream.H"
 #include "clumpDEMFoamTools.H"
 
@@ -158,6 +162,25 @@ std::vector<clumpDEM::wall> Foam::meshWalls::planes
             addTo(global, p, normalTol, offsetTol);
         }
     }
+
+    // Order independent of the decomposition: by patch, normal, offset
+    // (rounded, so that round-off of the merged sums does not matter)
+    const auto key = [L](const piece& p)
+    {
+        const vector n(p.normal());
+        const scalar d = (n & p.centre())/L;
+        return std::make_tuple
+        (
+            p.patchi,
+            std::llround(n.x()*1e6), std::llround(n.y()*1e6),
+            std::llround(n.z()*1e6), std::llround(d*1e6)
+        );
+    };
+    std::stable_sort
+    (
+        global.begin(), global.end(),
+        [&key](const piece& a, const piece& b) { return key(a) < key(b); }
+    );
 
     // Pieces per patch: too many -> curved, ignored
     labelList nPieces(patches.size(), Zero);

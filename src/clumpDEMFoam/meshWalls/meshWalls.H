@@ -20,8 +20,10 @@ Description
     maxPlanes pieces (curved walls), are left out with a warning; give such
     walls as planes in blockProperties instead.
 
-    Parallel: the planes of every processor are gathered and merged in
-    processor order, so all processors get the same list.
+    Parallel: the planes of every processor are gathered and merged, then
+    sorted by (patch, normal, offset), so that all processors get the same
+    list in the same order as a serial run (the restart state refers to
+    walls by index).
 
 Usage
     \verbatim

@@ -220,7 +220,8 @@ def checkRestart(caseA, caseB, time):
     pa = os.path.join(caseA, time, "uniform", "blockState")
     pb = os.path.join(caseB, time, "uniform", "blockState")
     same = open(pa).read() == open(pb).read()
-    report("restart: blockState at %s identical (1 = yes)" % time,
+    report("%s vs %s: blockState at %s identical (1 = yes)"
+           % (caseB, caseA, time),
            1 if same else 0, 1, 1)
     ta, tb = table(caseA), table(caseB)
     diff = 0
@@ -228,7 +229,8 @@ def checkRestart(caseA, caseB, time):
         ra = ta[b][np.isclose(ta[b][:, 0], float(time))][-1]
         rb = tb[b][np.isclose(tb[b][:, 0], float(time))][-1]
         diff = max(diff, np.abs(ra[1:] - rb[1:]).max())
-    report("restart: largest difference of the block rows at %s" % time,
+    report("%s vs %s: largest difference of the block rows at %s"
+           % (caseB, caseA, time),
            diff, 0, 0)
 
 
