@@ -110,7 +110,10 @@ def joined_table(case, filename, name=None):
     if not found:
         raise MissingData('%s: no postProcessing/*/*/%s' % (case, filename))
     if name is None:
-        name = sorted(found)[0]
+        # the first function object (by name) whose table has rows
+        withRows = [n for n in sorted(found)
+                    if any(len(read_table(p)[3]) for p in found[n])]
+        name = withRows[0] if withRows else sorted(found)[0]
     header, lines, names, rows = {}, [], None, None
     for p in found[name]:
         h, l, n, r = read_table(p)
