@@ -1,0 +1,82 @@
+"""Check blockKinematics in 3D (clumpDEMFoam on a 3D box): a plate of 4
+spheres in free flight, tilted 30 deg about x and spinning about x (a
+principal axis, so omega is constant):
+    x = x0 + v0 t + g t^2/2,  q = (cos(th/2), sin(th/2), 0, 0),
+    th = 30 deg + omega t;
+the header's scales use the sphere union's volume, W = (rho_p - rho_l) |g|
+4 (4/3 pi r^3), and the dimensionless columns are the dimensional ones over
+the scales.  Then the tilt figure of tools/plotBlockSettling.py (3D tilt
+= 2 acos|qw|) must equal th.
+
+Usage: check3D.py <case dir> <tools dir>; exit 0 when all checks pass."""
+import glob
+import os
+import sys
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, '..', 'functionObjectsLES'))
+sys.path.insert(0, sys.argv[2])
+from regressionTools import read_table, check, report   # noqa: E402
+import plotBlockSettling as pbs                         # noqa: E402
+
+R, A = 0.005, 0.01
+RHO_P, RHO_L, G = 2300.0, 1000.0, 9.81
+X0, V0 = np.array([0, 0.15, 0]), np.array([0.1, -0.5, 0.2])
+TH0, OMEGA = np.radians(30), 20.0
+
+case = sys.argv[1]
+paths = glob.glob(os.path.join(case, 'postProcessing', 'blockKinematics',
+                               '*', 'blockKinematics.dat'))
+check('blockKinematics.dat files', len(paths), 1, 1)
+if len(paths) != 1:
+    sys.exit(report('3D checks'))
+names, rows, head = read_table(paths[0])
+col = {n: i for i, n in enumerate(names)}
+hv = {}
+for h in head:
+    k, _, v = h.partition(':')
+    try:
+        hv[k.strip()] = float(v)
+    except ValueError:
+        pass
+
+check('header nDim', hv.get('nDim', 0), 3, 3)
+for k in ('qw', 'qx', 'qy', 'qz', 'wxStar', 'wyStar'):
+    check('column %s present' % k, float(k in col), 1, 1)
+L = 2 * (1.5 * A + R)
+U = np.sqrt((RHO_P / RHO_L - 1) * G * L)
+W = (RHO_P - RHO_L) * G * 4 * 4 / 3 * np.pi * R ** 3
+T = L / U
+check('header L / (2 (1.5 a + r)) - 1', hv.get('L', 0) / L - 1, -1e-12, 1e-12)
+check('header U / sqrt((rho_p/rho_l - 1) g L) - 1', hv.get('U', 0) / U - 1,
+      -1e-9, 1e-9)
+check('header W / (submerged weight of 4 spheres) - 1',
+      hv.get('W', 0) / W - 1, -2e-3, 2e-3)
+
+t = rows[:, 0]
+check('rows (one per step)', len(rows), 50, 50)
+gvec = np.array([0, -G, 0])
+xe = X0[None, :] + V0[None, :] * t[:, None] + 0.5 * gvec[None, :] * t[:, None] ** 2
+x = rows[:, [col['x'], col['y'], col['z']]]
+check('max|x - (x0 + v0 t + g t^2/2)| [m]', np.max(abs(x - xe)), 0, 1e-5)
+th = TH0 + OMEGA * t
+q = rows[:, [col['qw'], col['qx'], col['qy'], col['qz']]]
+sign = np.sign(q[:, 0])[:, None]           # q and -q are the same rotation
+qe = np.stack([np.cos(th / 2), np.sin(th / 2), 0 * t, 0 * t], axis=1)
+check('max|q - (cos th/2, sin th/2, 0, 0)|', np.max(abs(sign * q - qe)),
+      0, 1e-9)
+check('max||q| - 1|', np.max(abs(np.linalg.norm(q, axis=1) - 1)), 0, 1e-12)
+check('max|wx - omega| [1/s]', np.max(abs(rows[:, col['wx']] - OMEGA)), 0,
+      1e-9)
+star = [('tStar', 'Time', 1 / T), ('zStar', 'z', 1 / L),
+        ('vzStar', 'vz', 1 / U), ('wxStar', 'wx', T)]
+err = max(np.max(abs(rows[:, col[s]] - rows[:, col[d]] * f)
+                 / np.maximum(abs(rows[:, col[d]] * f), 1e-30))
+          for s, d, f in star)
+check('dimensionless columns: max rel. error', err, 0, 1e-9)
+
+tilt = pbs.tilt(names, rows)
+check('plot tool 3D tilt - th [deg]', np.max(abs(tilt - np.degrees(th))),
+      0, 1e-6)
+sys.exit(report('3D checks'))
