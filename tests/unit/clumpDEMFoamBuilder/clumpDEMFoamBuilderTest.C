@@ -1,0 +1,330 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: unit tests of the blockProperties reading (blockBuilder)
+
+Description
+    blockBuilder on dictionaries given as text (no mesh): settings, named and
+    custom shapes, orientations (2D angle, 3D axis-angle and quaternion),
+    extra wall planes with a material, the random generator (no overlap,
+    inside the walls, reproducible by seed), and the FatalIOErrors of bad
+    input (each must name the entry or block concerned).
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+
+#include "blockBuilder.H"
+#include "IStringStream.H"
+#include "error.H"
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+using namespace Foam;
+
+namespace
+{
+
+const char* base2D = R"(
+    dem { contactModel linearSpringDashpot; referenceVelocity 1;
+          youngsModulusScale 1e-3; stepFraction 0.02; }
+    materials
+    {
+        concrete { density 2300; youngsModulus 3e10; poissonRatio 0.2;
+                   friction 0.5; restitution 0.5; }
+        steel    { density 7800; youngsModulus 2e11; poissonRatio 0.3;
+                   friction 0.3; restitution 0.8; }
+    }
+    shapes
+    {
+        plate4 { type plate; nElements 4; radius 0.005; spacing 0.01; }
+        sq     { type square; radius 0.005; }
+        tri    { type triangle; radius 0.005; }
+        x5     { type cross; radius 0.005; }
+        custom { type elements; elements ((0 0 0 0.005) (0.008 0 0 0.005)); }
+    }
+)";
+
+
+// The box walls 0 < x < 1, 0 < y < 1 (normals into the box)
+std::vector<clumpDEM::wall> box()
+{
+    return
+    {
+        {"left",   clumpDEM::vector(0, 0, 0), clumpDEM::vector(1, 0, 0)},
+        {"right",  clumpDEM::vector(1, 0, 0), clumpDEM::vector(-1, 0, 0)},
+        {"bottom", clumpDEM::vector(0, 0, 0), clumpDEM::vector(0, 1, 0)},
+        {"top",    clumpDEM::vector(0, 1, 0), clumpDEM::vector(0, -1, 0)}
+    };
+}
+
+
+dictionary parse(const std::string& text)
+{
+    IStringStream is(text);
+    return dictionary(is);
+}
+
+
+clumpDEM::settings settings2D(const dictionary& d)
+{
+    return blockBuilder::readSettings(d, 2, 0.01, vector(0, -9.81, 0));
+}
+
+
+// Build a 2D world from base2D + extra text; the builder is returned too
+struct built
+{
+    dictionary dict;
+    std::unique_ptr<clumpDEM::world> w;
+    std::unique_ptr<blockBuilder> b;
+};
+
+built build2D(const std::string& extra)
+{
+    built r;
+    r.dict = parse(std::string(base2D) + extra);
+    r.w.reset(new clumpDEM::world(settings2D(r.dict)));
+    r.b.reset(new blockBuilder(r.dict, 2, 0.01, 0.005));
+    r.b->build(*r.w, box(), nullptr);
+    return r;
+}
+
+
+// The FatalIOError message of building base2D + extra ("" if none)
+std::string errorOf(const std::string& extra)
+{
+    FatalIOError.throwExceptions();
+    FatalError.throwExceptions();
+    try
+    {
+        build2D(extra);
+    }
+    catch (const Foam::error& e)
+    {
+        return e.message();
+    }
+    return "";
+}
+
+
+double minGap(const clumpDEM::world& w, int a, int b)
+{
+    double gap = 1e300;
+    const auto& ea = w.shapeOf(a).elements();
+    const auto& eb = w.shapeOf(b).elements();
+    for (int i = 0; i < int(ea.size()); ++i)
+    {
+        for (int j = 0; j < int(eb.size()); ++j)
+        {
+            gap = std::min
+            (
+                gap,
+                (w.elementCentre(a, i) - w.elementCentre(b, j)).norm()
+              - ea[i].radius - eb[j].radius
+            );
+        }
+    }
+    return gap;
+}
+
+} // End anonymous namespace
+
+
+TEST(clumpDEMFoamBuilder, settings)
+{
+    const dictionary d(parse(base2D));
+    const clumpDEM::settings s(settings2D(d));
+    EXPECT_EQ(s.nDim, 2);
+    EXPECT_DOUBLE_EQ(s.depth, 0.01);
+    EXPECT_DOUBLE_EQ(s.gravity.y(), -9.81);
+    EXPECT_EQ(s.contactModel, "linearSpringDashpot");
+    EXPECT_DOUBLE_EQ(s.youngsModulusScale, 1e-3);
+    EXPECT_DOUBLE_EQ(s.stepFraction, 0.02);
+    EXPECT_DOUBLE_EQ(s.referenceVelocity, 1);
+}
+
+
+TEST(clumpDEMFoamBuilder, namedAndCustomShapes)
+{
+    built r = build2D
+    (
+        "blocks ("
+        "{ shape plate4; material concrete; position (0.2 0.2 7); }"
+        "{ shape sq; material concrete; position (0.5 0.2 0); }"
+        "{ shape tri; material steel; position (0.8 0.2 0); }"
+        "{ shape x5; material concrete; position (0.2 0.6 0); }"
+        "{ shape custom; material concrete; position (0.6 0.6 0); } );"
+    );
+    const clumpDEM::world& w = *r.w;
+    ASSERT_EQ(w.nBlocks(), 5);
+    EXPECT_EQ(w.shapeOf(0).elements().size(), 4u);
+    EXPECT_EQ(w.shapeOf(1).elements().size(), 4u);
+    EXPECT_EQ(w.shapeOf(2).elements().size(), 3u);
+    EXPECT_EQ(w.shapeOf(3).elements().size(), 5u);
+    EXPECT_EQ(w.shapeOf(4).elements().size(), 2u);
+    EXPECT_EQ(w.materialOf(2).name, "steel");
+
+    // Plate along x, centred on its position, z on the mid-plane
+    EXPECT_NEAR(w.elementCentre(0, 0).x(), 0.185, 1e-12);
+    EXPECT_NEAR(w.elementCentre(0, 3).x(), 0.215, 1e-12);
+    EXPECT_NEAR(w.elementCentre(0, 3).y(), 0.2, 1e-12);
+    EXPECT_DOUBLE_EQ(w.blockAt(0).x.z(), 0.005);
+
+    // Custom: offsets shifted to the union's centre of mass (symmetric)
+    EXPECT_NEAR(w.elementCentre(4, 0).x(), 0.596, 1e-9);
+    EXPECT_NEAR(w.elementCentre(4, 1).x(), 0.604, 1e-9);
+
+    // Mass of the 2D plate: 4 touching discs x depth x density
+    EXPECT_NEAR
+    (
+        w.blockAt(0).mass, 2300*4*M_PI*0.005*0.005*0.01,
+        1e-9*w.blockAt(0).mass
+    );
+    EXPECT_EQ(r.b->blockNames()[3], "blocks[3]");
+}
+
+
+TEST(clumpDEMFoamBuilder, orientation2D)
+{
+    built r = build2D
+    (
+        "blocks ({ shape plate4; material concrete; position (0.5 0.5 0);"
+        " angle 90; omega (1 2 3); velocity (1 2 3); });"
+    );
+    const clumpDEM::world& w = *r.w;
+    // Rotated by 90 deg: the plate lies along y
+    EXPECT_NEAR(w.elementCentre(0, 0).x(), 0.5, 1e-12);
+    EXPECT_NEAR(w.elementCentre(0, 0).y(), 0.485, 1e-12);
+    EXPECT_NEAR(w.elementCentre(0, 3).y(), 0.515, 1e-12);
+    // 2D: no z velocity, no in-plane angular velocity
+    EXPECT_DOUBLE_EQ(w.blockAt(0).v.z(), 0);
+    EXPECT_DOUBLE_EQ(w.blockAt(0).omega.x(), 0);
+    EXPECT_DOUBLE_EQ(w.blockAt(0).omega.z(), 3);
+}
+
+
+TEST(clumpDEMFoamBuilder, orientation3DAxisAngleAndQuaternion)
+{
+    const std::string text = std::string(base2D) +
+        "blocks ("
+        "{ shape plate4; material concrete; position (0.3 0.5 0.5);"
+        "  axis (0 1 0); angle 90; }"
+        "{ shape plate4; material concrete; position (0.7 0.5 0.5);"
+        "  quaternion (0.7071067811865476 0 0.7071067811865476 0); } );";
+    const dictionary d(parse(text));
+    clumpDEM::world w
+    (
+        blockBuilder::readSettings(d, 3, 1, vector(0, 0, -9.81))
+    );
+    blockBuilder b(d, 3, 1, 0);
+    std::vector<clumpDEM::wall> walls(box());
+    walls.push_back({"back", clumpDEM::vector(0, 0, 0), clumpDEM::vector(0, 0, 1)});
+    walls.push_back({"front", clumpDEM::vector(0, 0, 1), clumpDEM::vector(0, 0, -1)});
+    b.build(w, walls, nullptr);
+
+    // 90 deg about y takes +x to -z, for both ways of giving it
+    for (int k = 0; k < 2; ++k)
+    {
+        const clumpDEM::vector c0 = w.elementCentre(k, 0);
+        const clumpDEM::vector c3 = w.elementCentre(k, 3);
+        EXPECT_NEAR(c3.z() - c0.z(), -0.03, 1e-12);
+        EXPECT_NEAR(c3.x() - c0.x(), 0, 1e-12);
+    }
+}
+
+
+TEST(clumpDEMFoamBuilder, extraWallsWithMaterial)
+{
+    built r = build2D
+    (
+        "walls { ramp { point (0 0.1 0); normal (0 2 0); material steel; } }"
+        "blocks ({ shape plate4; material concrete; position (0.5 0.5 0); });"
+    );
+    const std::vector<clumpDEM::wall>& walls = r.b->walls();
+    ASSERT_EQ(walls.size(), 5u);
+    EXPECT_EQ(walls[4].name, "ramp");
+    EXPECT_DOUBLE_EQ(walls[4].normal.y(), 1);     // normalised
+    EXPECT_EQ(walls[4].materialI, 1);            // steel
+    EXPECT_EQ(walls[0].materialI, -1);           // rigid
+}
+
+
+TEST(clumpDEMFoamBuilder, generatorNoOverlapInsideReproducible)
+{
+    const std::string gen =
+        "generate { shape plate4; material concrete; number 30;"
+        " boxMin (0.05 0.05 0); boxMax (0.95 0.95 0); seed 7; angle random; }";
+    built a = build2D(gen);
+    built b = build2D(gen);
+    const clumpDEM::world& w = *a.w;
+    ASSERT_EQ(w.nBlocks(), 30);
+
+    for (int i = 0; i < w.nBlocks(); ++i)
+    {
+        for (int j = i + 1; j < w.nBlocks(); ++j)
+        {
+            EXPECT_GE(minGap(w, i, j), 0) << "blocks " << i << ", " << j;
+        }
+        for (int e = 0; e < 4; ++e)
+        {
+            const clumpDEM::vector c = w.elementCentre(i, e);
+            EXPECT_GE(std::min(std::min(c.x(), 1 - c.x()), std::min(c.y(), 1 - c.y())), 0.005);
+        }
+        // Same seed, same blocks
+        EXPECT_EQ(w.blockAt(i).x, b.w->blockAt(i).x);
+        EXPECT_EQ(w.blockAt(i).q.coeffs(), b.w->blockAt(i).q.coeffs());
+    }
+    EXPECT_EQ(a.b->blockNames()[29], "generate[29]");
+
+    // Another seed, other positions; random angles differ
+    std::string gen2(gen);
+    gen2.replace(gen2.find("seed 7"), 6, "seed 8");
+    built c = build2D(gen2);
+    EXPECT_NE(w.blockAt(0).x, c.w->blockAt(0).x);
+    EXPECT_NE(w.blockAt(0).q.coeffs(), w.blockAt(1).q.coeffs());
+}
+
+
+TEST(clumpDEMFoamBuilder, badInputErrors)
+{
+    const std::string one =
+        "blocks ({ shape plate4; material concrete; position (0.5 0.5 0); });";
+
+    EXPECT_NE(errorOf("blocks ({ shape plate9; material concrete; position (0.5 0.5 0); });")
+        .find("unknown shape plate9"), std::string::npos);
+    EXPECT_NE(errorOf("blocks ({ shape plate4; material wood; position (0.5 0.5 0); });")
+        .find("unknown material wood"), std::string::npos);
+
+    const std::string overlap = errorOf
+    (
+        "blocks ({ shape plate4; material concrete; position (0.5 0.5 0); }"
+        "        { shape plate4; material concrete; position (0.52 0.505 0); });"
+    );
+    EXPECT_NE(overlap.find("blocks[1]"), std::string::npos) << overlap;
+    EXPECT_NE(overlap.find("overlaps blocks[0]"), std::string::npos) << overlap;
+
+    const std::string outside = errorOf
+    (
+        "blocks ({ shape plate4; material concrete; position (0.01 0.5 0); });"
+    );
+    EXPECT_NE(outside.find("outside wall left"), std::string::npos) << outside;
+
+    EXPECT_NE(errorOf("shapes { plate4 { type plate; nElements 0; radius 0.005; } }" + one)
+        .find("nElements"), std::string::npos);
+    EXPECT_NE(errorOf("shapes { plate4 { type elements; elements ((0 0 0.01 0.005)); } }" + one)
+        .find("z offset"), std::string::npos);
+    EXPECT_NE(errorOf("blocks ({ shape plate4; material concrete; position (0.5 0.5 0); axis (0 1 0); angle 5; });")
+        .find("rotation axis must be z"), std::string::npos);
+    EXPECT_NE(errorOf("materials { concrete { density -1; youngsModulus 3e10;"
+                      " poissonRatio 0.2; friction 0.5; restitution 0.5; } }" + one)
+        .find("density"), std::string::npos);
+    EXPECT_NE(errorOf("generate { shape plate4; material concrete; number 5;"
+                      " boxMin (0.5 0.5 0); boxMax (0.4 0.6 0); }")
+        .find("boxMin"), std::string::npos);
+    EXPECT_NE(errorOf("").find("no blocks"), std::string::npos);
+    EXPECT_EQ(errorOf(one), "");
+}
+
+
+// ************************************************************************* //
