@@ -234,8 +234,12 @@ int clumpDEM::world::addBlock
     tSum_.push_back(vector::Zero());
     lastX_.push_back(b.x);
     lastQ_.push_back(b.q);
-    cStart_.assign(nElements() + 1, 0);
+    cBegin_.assign(nElements(), 0);
+    cEnd_.assign(nElements(), 0);
+    cBeginOld_.clear();
+    cEndOld_.clear();
     contacts_.clear();
+    contactsOld_.clear();
     forcesValid_ = false;
     updateExtremes();
     return bi;

@@ -127,9 +127,16 @@ private:
     double rMax_ = 0, mMax_ = 0, mEffMin_ = 0, EbbMax_ = 0, EwMax_ = 0;
     void updateExtremes();
 
-    // Contacts in CSR by owner element
-    std::vector<int> cStart_, cStartOld_;
+    // Contacts of each owner element i (the lower index of a pair; walls
+    // too): contacts_[cBegin_[i] .. cEnd_[i] - 1], kept for the next
+    // sub-step as the "old" set the histories are looked up in
+    std::vector<int> cBegin_, cEnd_, cBeginOld_, cEndOld_;
     std::vector<contact> contacts_, contactsOld_;
+
+    // Element data in cell order (streamed by the neighbour loop)
+    std::vector<vector> sPos_;
+    std::vector<double> sRad_;
+    std::vector<int> sBlock_;
 
     cellList cells_;
     double maxRadius_ = 0;
@@ -146,11 +153,19 @@ private:
     void updateElements();
     double rStar(double r1, double r2) const { return r1*r2/(r1 + r2); }
     double massStar(int bi, int bj) const;
+    //- Contacts and their forces at the current positions; h: the step
+    //  the tangential springs advance by (0: evaluate only)
     void computeForces(double h);
+
+    //- The same for a known law type (inlined force calls)
+    template<class Law>
+    void computeForcesWith(const Law& law, double h);
+
+    template<class Law>
     void contactForce
     (
-        int bi, int bj, const vector& n, const vector& p, contact& c,
-        double h
+        const Law& law, int bi, int bj, const vector& n, const vector& p,
+        contact& c, double h
     );
     contactCoeffs coeffsFor(int i, int j) const;
     const contact* findOld(int i, int j) const;

@@ -1,4 +1,6 @@
 #include "world.H"
+#include "linearSpringDashpot.H"
+#include "hertzMindlin.H"
 #include <cmath>
 
 clumpDEM::contactCoeffs clumpDEM::world::coeffsFor(int i, int j) const
@@ -24,8 +26,8 @@ clumpDEM::contactCoeffs clumpDEM::world::coeffsFor(int i, int j) const
 
 const clumpDEM::world::contact* clumpDEM::world::findOld(int i, int j) const
 {
-    if (i + 1 >= int(cStartOld_.size())) return nullptr;
-    for (int k = cStartOld_[i]; k < cStartOld_[i + 1]; ++k)
+    if (i >= int(cBeginOld_.size())) return nullptr;
+    for (int k = cBeginOld_[i]; k < cEndOld_[i]; ++k)
     {
         if (contactsOld_[k].j == j) return &contactsOld_[k];
     }
@@ -33,9 +35,11 @@ const clumpDEM::world::contact* clumpDEM::world::findOld(int i, int j) const
 }
 
 
+template<class Law>
 inline void clumpDEM::world::contactForce
 (
-    int bi, int bj, const vector& n, const vector& p, contact& c, double h
+    const Law& law, int bi, int bj, const vector& n, const vector& p,
+    contact& c, double h
 )
 {
     // Relative velocity of i to j at the contact point; n points from i to j
@@ -51,7 +55,7 @@ inline void clumpDEM::world::contactForce
 
     double Fn;
     vector Ft;
-    model_->force(c.c, c.delta, vn, n, vt, c.xi, h, Fn, Ft);
+    law.force(c.c, c.delta, vn, n, vt, c.xi, h, Fn, Ft);
     ++nContactEvaluations_;
 
     const vector F = Ft - Fn*n;          // on element i
@@ -66,6 +70,25 @@ inline void clumpDEM::world::contactForce
 
 
 void clumpDEM::world::computeForces(double h)
+{
+    // Dispatch once per sub-step to the law's inlined force
+    if (auto* l = dynamic_cast<const linearSpringDashpot*>(model_.get()))
+    {
+        computeForcesWith(*l, h);
+    }
+    else if (auto* l = dynamic_cast<const hertzMindlin*>(model_.get()))
+    {
+        computeForcesWith(*l, h);
+    }
+    else
+    {
+        computeForcesWith(*model_, h);
+    }
+}
+
+
+template<class Law>
+void clumpDEM::world::computeForcesWith(const Law& law, double h)
 {
     const int nEl = nElements();
     const int nb = nBlocks();
@@ -85,24 +108,38 @@ void clumpDEM::world::computeForces(double h)
     }
 
     cells_.build(elPos_, 2*maxRadius_, settings_.nDim);
+    const std::vector<int>& items = cells_.items();
+    sPos_.resize(nEl);
+    sRad_.resize(nEl);
+    sBlock_.resize(nEl);
+    for (int s = 0; s < nEl; ++s)
+    {
+        const int e = items[s];
+        sPos_[s] = elPos_[e];
+        sRad_[s] = elRadius_[e];
+        sBlock_[s] = blocks_[elBlock_[e]].fixed ? -1 - elBlock_[e] : elBlock_[e];
+    }
 
     contacts_.swap(contactsOld_);
-    cStart_.swap(cStartOld_);
+    cBegin_.swap(cBeginOld_);
+    cEnd_.swap(cEndOld_);
     contacts_.clear();
-    cStart_.resize(nEl + 1);
+    cBegin_.resize(nEl);
+    cEnd_.resize(nEl);
 
     const int nw = int(walls_.size());
     const int nz = twoD ? 0 : 1;
     const int nx = cells_.nx(), ny = cells_.ny(), nzc = cells_.nz();
-    const std::vector<int>& items = cells_.items();
 
-    for (int i = 0; i < nEl; ++i)
+    // Elements in cell order: neighbours' data is near in memory
+    for (int a = 0; a < nEl; ++a)
     {
-        cStart_[i] = int(contacts_.size());
+        const int i = items[a];
+        cBegin_[i] = int(contacts_.size());
         const int bi = elBlock_[i];
-        const vector& pi = elPos_[i];
-        const double ri = elRadius_[i];
-        const bool fixedI = blocks_[bi].fixed;
+        const vector pi = sPos_[a];
+        const double ri = sRad_[a];
+        const bool fixedI = sBlock_[a] < 0;
 
         // Walls
         if (!fixedI)
@@ -123,11 +160,12 @@ void clumpDEM::world::computeForces(double h)
                 c.delta = delta;
                 const vector n = -wl.normal;
                 const vector p = pi + (ri - 0.5*delta)*n;
-                contactForce(bi, -1, n, p, c, h);
+                contactForce(law, bi, -1, n, p, c, h);
             }
         }
 
-        // Other blocks' elements in this and the neighbouring cells
+        // Other blocks' elements in this and the neighbouring cells; each
+        // pair once, owned by its lower element index
         int ci, cj, ck;
         cells_.ijk(cells_.cellOf(i), ci, cj, ck);
         const int k0 = std::max(ck - nz, 0), k1 = std::min(ck + nz, nzc - 1);
@@ -136,18 +174,19 @@ void clumpDEM::world::computeForces(double h)
         for (int kk = k0; kk <= k1; ++kk)
         for (int jj = j0; jj <= j1; ++jj)
         {
-            const int c0 = cells_.index(i0, jj, kk);
-            const int c1 = cells_.index(i1, jj, kk);
-            for (int s = cells_.start(c0); s < cells_.start(c1 + 1); ++s)
+            const int s0 = cells_.start(cells_.index(i0, jj, kk));
+            const int s1 = cells_.start(cells_.index(i1, jj, kk) + 1);
+            for (int s = s0; s < s1; ++s)
             {
                 const int j = items[s];
                 if (j <= i) continue;
-                const int bj = elBlock_[j];
-                if (bj == bi || (fixedI && blocks_[bj].fixed)) continue;
-                const vector d = elPos_[j] - pi;
-                const double rs = ri + elRadius_[j];
+                const int sb = sBlock_[s];
+                if (sb == bi || (fixedI && sb < 0) || sb == -1 - bi) continue;
+                const vector d = sPos_[s] - pi;
+                const double rs = ri + sRad_[s];
                 const double d2 = d.squaredNorm();
                 if (d2 >= rs*rs) continue;
+                const int bj = sb < 0 ? -1 - sb : sb;
 
                 const double dist = std::sqrt(d2);
                 const contact* old = findOld(i, j);
@@ -159,11 +198,11 @@ void clumpDEM::world::computeForces(double h)
                 c.delta = rs - dist;
                 const vector n = dist > 0 ? vector(d/dist) : vector::UnitX();
                 const vector p = pi + (ri - 0.5*c.delta)*n;
-                contactForce(bi, bj, n, p, c, h);
+                contactForce(law, bi, bj, n, p, c, h);
             }
         }
+        cEnd_[i] = int(contacts_.size());
     }
-    cStart_[nEl] = int(contacts_.size());
 
     if (twoD)
     {

@@ -94,9 +94,9 @@ void clumpDEM::world::write(std::ostream& os) const
         os << '\n';
     }
     os << "contacts " << contacts_.size() << '\n';
-    for (int i = 0; i + 1 < int(cStart_.size()); ++i)
+    for (int i = 0; i < int(cBegin_.size()); ++i)
     {
-        for (int c = cStart_[i]; c < cStart_[i + 1]; ++c)
+        for (int c = cBegin_[i]; c < cEnd_[i]; ++c)
         {
             const contact& k = contacts_[c];
             os << i << ' ' << k.j;
@@ -175,7 +175,7 @@ void clumpDEM::world::read(std::istream& is)
     r.expect("contacts");
     const long long nc = r.integer();
     std::vector<contact> contacts;
-    std::vector<int> cStart(nElements() + 1, 0);
+    std::vector<int> cBegin(nElements(), 0), cEnd(nElements(), 0);
     contacts.reserve(nc);
     int prev = -1;
     for (long long c = 0; c < nc; ++c)
@@ -193,7 +193,7 @@ void clumpDEM::world::read(std::istream& is)
               + ", " + std::to_string(j) + ") does not fit this world"
             );
         }
-        for (int e = prev + 1; e <= i; ++e) cStart[e] = int(contacts.size());
+        if (i != prev) cBegin[i] = int(contacts.size());
         prev = int(i);
         contact k;
         k.j = int(j);
@@ -201,8 +201,8 @@ void clumpDEM::world::read(std::istream& is)
         k.delta = r.number();
         k.c = coeffsFor(int(i), int(j));
         contacts.push_back(k);
+        cEnd[i] = int(contacts.size());
     }
-    for (int e = prev + 1; e <= nElements(); ++e) cStart[e] = int(contacts.size());
     r.expect("end");
 
     // Commit
@@ -210,7 +210,11 @@ void clumpDEM::world::read(std::istream& is)
     force_ = force;
     torque_ = torque;
     contacts_ = contacts;
-    cStart_ = cStart;
+    cBegin_ = cBegin;
+    cEnd_ = cEnd;
+    contactsOld_.clear();
+    cBeginOld_.clear();
+    cEndOld_.clear();
     time_ = t;
     lastSubSteps_ = ls;
     forcesValid_ = fv;

@@ -52,7 +52,7 @@ protected:
     //- Tangential spring update and Coulomb slider shared by the laws:
     //  rotate xi into the tangent plane (normal n, magnitude kept), add vt h,
     //  trial Ft = -kt xi - ct vt, slide if |Ft| > mu Fn
-    static vector tangential
+    static inline vector tangential
     (
         const vector& n, const vector& vt, vector& xi, double h,
         double kt, double ct, double mu, double Fn
@@ -131,5 +131,35 @@ public:
 };
 
 } // End namespace clumpDEM
+
+#include <cmath>
+
+inline clumpDEM::vector clumpDEM::contactModel::tangential
+(
+    const vector& n, const vector& vt, vector& xi, double h,
+    double kt, double ct, double mu, double Fn
+)
+{
+    // Rotate the spring into the current tangent plane, keeping its length
+    const double xi2 = xi.squaredNorm();
+    if (xi2 > 0)
+    {
+        xi -= xi.dot(n)*n;
+        const double p2 = xi.squaredNorm();
+        if (p2 > 0) xi *= std::sqrt(xi2/p2);
+    }
+    xi += h*vt;
+
+    vector Ft = -kt*xi - ct*vt;
+    const double F2 = Ft.squaredNorm();
+    const double Fmax = mu*Fn;
+    if (F2 > Fmax*Fmax)
+    {
+        // Coulomb slider: force at the limit, spring truncated to match
+        Ft *= (F2 > 0 ? Fmax/std::sqrt(F2) : 0.0);
+        xi = kt > 0 ? vector(-(Ft + ct*vt)/kt) : vector::Zero();
+    }
+    return Ft;
+}
 
 #endif

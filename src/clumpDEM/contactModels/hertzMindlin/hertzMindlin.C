@@ -48,19 +48,6 @@ clumpDEM::contactCoeffs clumpDEM::hertzMindlin::coeffs
 }
 
 
-void clumpDEM::hertzMindlin::force
-(
-    const contactCoeffs& c, double delta, double vn, const vector& n,
-    const vector& vt, vector& xi, double h, double& Fn, vector& Ft
-) const
-{
-    const double s = std::sqrt(delta), q = std::sqrt(s);
-    Fn = c.kn*delta*s + c.cn*q*vn;
-    if (Fn < 0) Fn = 0;
-    Ft = tangential(n, vt, xi, h, c.kt*s, c.ct*q, c.mu, Fn);
-}
-
-
 double clumpDEM::hertzMindlin::energy
 (
     const contactCoeffs& c, double delta, const vector& xi

@@ -30,7 +30,7 @@ Description
 namespace clumpDEM
 {
 
-class hertzMindlin
+class hertzMindlin final
 :
     public contactModel
 {
@@ -71,5 +71,18 @@ public:
 };
 
 } // End namespace clumpDEM
+
+// Inline: called per contact from the world's templated force loop
+inline void clumpDEM::hertzMindlin::force
+(
+    const contactCoeffs& c, double delta, double vn, const vector& n,
+    const vector& vt, vector& xi, double h, double& Fn, vector& Ft
+) const
+{
+    const double s = std::sqrt(delta), q = std::sqrt(s);
+    Fn = c.kn*delta*s + c.cn*q*vn;
+    if (Fn < 0) Fn = 0;
+    Ft = tangential(n, vt, xi, h, c.kt*s, c.ct*q, c.mu, Fn);
+}
 
 #endif

@@ -64,18 +64,6 @@ clumpDEM::contactCoeffs clumpDEM::linearSpringDashpot::coeffs
 }
 
 
-void clumpDEM::linearSpringDashpot::force
-(
-    const contactCoeffs& c, double delta, double vn, const vector& n,
-    const vector& vt, vector& xi, double h, double& Fn, vector& Ft
-) const
-{
-    Fn = c.kn*delta + c.cn*vn;
-    if (Fn < 0) Fn = 0;
-    Ft = tangential(n, vt, xi, h, c.kt, c.ct, c.mu, Fn);
-}
-
-
 double clumpDEM::linearSpringDashpot::energy
 (
     const contactCoeffs& c, double delta, const vector& xi

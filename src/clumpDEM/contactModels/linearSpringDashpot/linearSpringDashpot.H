@@ -43,7 +43,7 @@ Description
 namespace clumpDEM
 {
 
-class linearSpringDashpot
+class linearSpringDashpot final
 :
     public contactModel
 {
@@ -88,5 +88,17 @@ public:
 };
 
 } // End namespace clumpDEM
+
+// Inline: called per contact from the world's templated force loop
+inline void clumpDEM::linearSpringDashpot::force
+(
+    const contactCoeffs& c, double delta, double vn, const vector& n,
+    const vector& vt, vector& xi, double h, double& Fn, vector& Ft
+) const
+{
+    Fn = c.kn*delta + c.cn*vn;
+    if (Fn < 0) Fn = 0;
+    Ft = tangential(n, vt, xi, h, c.kt, c.ct, c.mu, Fn);
+}
 
 #endif
