@@ -286,6 +286,39 @@ TEST(clumpDEMFoamBuilder, generatorNoOverlapInsideReproducible)
 }
 
 
+TEST(clumpDEMFoamBuilder, generator3DRandomRotations)
+{
+    const std::string text = std::string(base2D) +
+        "generate { shape x5; material concrete; number 20;"
+        " boxMin (0.1 0.1 0.1); boxMax (0.9 0.9 0.9); seed 2; angle random; }";
+    const dictionary d(parse(text));
+    clumpDEM::world w
+    (
+        blockBuilder::readSettings(d, 3, 1, vector(0, 0, -9.81))
+    );
+    blockBuilder b(d, 3, 1, 0);
+    std::vector<clumpDEM::wall> walls(box());
+    walls.push_back({"back", clumpDEM::vector(0, 0, 0), clumpDEM::vector(0, 0, 1)});
+    walls.push_back({"front", clumpDEM::vector(0, 0, 1), clumpDEM::vector(0, 0, -1)});
+    b.build(w, walls, nullptr);
+    ASSERT_EQ(w.nBlocks(), 20);
+
+    // Unit quaternions, spread over all rotations: the mean of the rotated
+    // x axis over 20 blocks is well inside the unit ball
+    clumpDEM::vector meanAxis(clumpDEM::vector::Zero());
+    for (int i = 0; i < w.nBlocks(); ++i)
+    {
+        EXPECT_NEAR(w.blockAt(i).q.norm(), 1, 1e-12);
+        meanAxis += w.blockAt(i).q*clumpDEM::vector::UnitX()/20.0;
+        for (int j = i + 1; j < w.nBlocks(); ++j)
+        {
+            EXPECT_GE(minGap(w, i, j), 0) << "blocks " << i << ", " << j;
+        }
+    }
+    EXPECT_LT(meanAxis.norm(), 0.6);
+}
+
+
 TEST(clumpDEMFoamBuilder, badInputErrors)
 {
     const std::string one =
