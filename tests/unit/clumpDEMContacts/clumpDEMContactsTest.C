@@ -246,30 +246,34 @@ TEST(clumpDEMContacts, chungOoi5ConstantNormalSpeed)
 
 TEST(clumpDEMContacts, blockOnIncline)
 {
-    // A 3-disc plate on a floor with gravity tilted by alpha (= an incline):
-    // sticks below the friction angle, slides with g (sin - mu cos) above
+    // A 3-disc plate lying on a wall inclined by alpha (normal
+    // (-sin, cos)): sticks below the friction angle (tan alpha < mu), slides
+    // down with g (sin - mu cos) above it, without rotating
     const double mu = 0.5, g = 9.81, r = 0.01;
     for (const std::string law : {"linearSpringDashpot", "hertzMindlin"})
     {
         for (double deg : {15.0, 40.0})
         {
             const double a = deg*pi/180;
+            const vector n(-std::sin(a), std::cos(a), 0), t(std::cos(a), std::sin(a), 0);
             settings s;
             s.nDim = 2;
             s.depth = 0.02;
-            s.gravity = vector(g*std::sin(a), -g*std::cos(a), 0);
+            s.gravity = vector(0, -g, 0);
             s.contactModel = law;
             world w(s);
             w.addMaterial(makeMaterial(2500, 1e8, 0.25, mu, 0.3));
             w.addShape(shape::named("plate", r, 0, 3, "plate", 2, 0.02));
-            w.addWall({"floor", vector::Zero(), vector(0, 1, 0)});
-            w.addBlock(0, 0, vector(0, r, 0), identity(), vector::Zero(), vector::Zero());
+            w.addWall({"incline", vector::Zero(), n});
+            w.addBlock(0, 0, r*n, quaternion(Eigen::AngleAxisd(a, vector::UnitZ())), vector::Zero(), vector::Zero());
             w.check();
             // Settle, then measure over 0.2 s
             for (int i = 0; i < 50; ++i) w.advance(1e-3);
-            const double x0 = w.blockAt(0).x.x(), v0 = w.blockAt(0).v.x();
+            const double x0 = w.blockAt(0).x.dot(t), v0 = w.blockAt(0).v.dot(t);
             for (int i = 0; i < 200; ++i) w.advance(1e-3);
-            const double x1 = w.blockAt(0).x.x(), v1 = w.blockAt(0).v.x();
+            const double x1 = w.blockAt(0).x.dot(t), v1 = w.blockAt(0).v.dot(t);
+            EXPECT_LT(std::abs(w.blockAt(0).omega.z()), 1e-6) << law;
+            EXPECT_NEAR(w.blockAt(0).angle, a, 1e-3) << law << " (elastic tilt only)";
             if (std::tan(a) < mu)
             {
                 EXPECT_LT(std::abs(x1 - x0), 1e-6*r) << law << " must stick at " << deg;
@@ -277,9 +281,9 @@ TEST(clumpDEMContacts, blockOnIncline)
             }
             else
             {
-                const double acc = g*(std::sin(a) - mu*std::cos(a));
-                EXPECT_NEAR((v1 - v0)/0.2, acc, 1e-4*acc) << law << " slides at " << deg;
-                EXPECT_NEAR(std::abs(w.blockAt(0).omega.z()), 0, 1e-6);
+                const double acc = -g*(std::sin(a) - mu*std::cos(a));
+                EXPECT_NEAR((v1 - v0)/0.2, acc, 1e-4*std::abs(acc)) << law << " slides at " << deg;
+                EXPECT_LT(x1 - x0, -0.05) << law;
             }
         }
     }

@@ -134,7 +134,8 @@ public:
 
 #include <cmath>
 
-inline clumpDEM::vector clumpDEM::contactModel::tangential
+inline clumpDEM::vector
+clumpDEM::contactModel::tangential
 (
     const vector& n, const vector& vt, vector& xi, double h,
     double kt, double ct, double mu, double Fn
