@@ -1,0 +1,172 @@
+#!/usr/bin/python3
+"""Key numbers of a single-block settling run (leaf motion and spectrum).
+
+Usage:
+    leafMotion.py <case> [--block B] [--out FILE]
+
+Reads <case>/postProcessing/blockKinematics/*/blockKinematics.dat and, when
+present, <case>/postProcessing/strainRate/*/strainRateStatistics.dat, and
+prints (and writes to FILE, default <case>/leafMotion.dat) one "key value"
+line each:
+
+    tiltReversals      sign changes of the tilt angle during the free fall
+    lateralReversals   sign changes of the lateral velocity vx
+    periodStar         mean period of the tilt oscillation, t/T units
+                       (2 x mean time between tilt reversals)
+    descentStar        mean descent speed -vy/U over the free fall
+    fallStar           depth fallen in the free fall, in L
+    highFrequencyShare share of the spectral power of the domain-averaged
+                       |S| above f T = 1 (Hann-windowed periodogram of the
+                       free-fall record, mean removed)
+
+"Free fall" is from the start to the first instant with a contact force
+(the block touches the bed) or the end of the record. A reversal counts when
+the signal, having been beyond +threshold, goes beyond -threshold (or the
+reverse): the threshold is 2 degrees for the tilt and 0.02 U for vx, so that
+noise about zero is not counted.
+"""
+import argparse
+import glob
+import os
+import sys
+
+import numpy as np
+
+
+def read_table(path):
+    """Header key/values and the rows of a postProcessing table."""
+    header, names, rows = {}, None, []
+    with open(path) as f:
+        for line in f:
+            if line.startswith('#'):
+                text = line[1:].strip()
+                if ':' in text and not text.startswith('Time'):
+                    key, _, value = text.partition(':')
+                    header[key.strip()] = value.strip()
+                if text.startswith('Time'):
+                    names = text.split()
+                continue
+            parts = line.split()
+            if parts:
+                rows.append([float(p) for p in parts])
+    if names is None:
+        raise SystemExit('leafMotion: no column names in ' + path)
+    return header, names, np.array(rows)
+
+
+def joined(case, name, filename):
+    """The table of a function object over all start times of the case."""
+    paths = sorted(glob.glob(os.path.join(case, 'postProcessing', name, '*',
+                                          filename)),
+                   key=lambda p: float(os.path.basename(os.path.dirname(p))))
+    if not paths:
+        return None
+    header, names, data = None, None, []
+    for p in paths:
+        h, n, d = read_table(p)
+        if d.size == 0:
+            continue
+        header, names = h, n
+        if data:
+            data = [x[x[:, 0] < d[0, 0]] for x in data]
+        data.append(d)
+    if not data:
+        return None
+    return header, names, np.vstack(data)
+
+
+def reversals(signal, threshold):
+    """Number of swings from beyond +threshold to beyond -threshold."""
+    state, count, times = 0, 0, []
+    for i, s in enumerate(signal):
+        new = 1 if s > threshold else (-1 if s < -threshold else 0)
+        if new != 0 and new != state:
+            if state != 0:
+                count += 1
+                times.append(i)
+            state = new
+    return count, times
+
+
+def high_frequency_share(t, s, fcut):
+    """Share of the periodogram power above fcut (mean removed, Hann)."""
+    if len(t) < 16:
+        return float('nan')
+    dt = np.median(np.diff(t))
+    tu = np.arange(t[0], t[-1], dt)
+    su = np.interp(tu, t, s)
+    su = (su - su.mean())*np.hanning(len(su))
+    power = np.abs(np.fft.rfft(su))**2
+    f = np.fft.rfftfreq(len(su), dt)
+    total = power[1:].sum()
+    if total <= 0:
+        return float('nan')
+    return power[f > fcut].sum()/total
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    p.add_argument('case')
+    p.add_argument('--block', type=int, default=0)
+    p.add_argument('--out', default=None)
+    args = p.parse_args(argv)
+
+    table = joined(args.case, 'blockKinematics', 'blockKinematics.dat')
+    if table is None:
+        raise SystemExit('leafMotion: no blockKinematics table in ' + args.case)
+    header, names, data = table
+    col = {n: i for i, n in enumerate(names)}
+    for need in ('Time', 'block', 'angle', 'vx', 'vy', 'y', 'Fcx', 'Fcy'):
+        if need not in col:
+            raise SystemExit('leafMotion: column %s missing (2D run needed)'
+                             % need)
+    rows = data[data[:, col['block']] == args.block]
+    L, U, T = (float(header[k]) for k in ('L', 'U', 'T'))
+
+    contact = np.hypot(rows[:, col['Fcx']], rows[:, col['Fcy']]) > 0
+    end = int(np.argmax(contact)) if contact.any() else len(rows)
+    free = rows[:end]
+    if len(free) < 2:
+        raise SystemExit('leafMotion: no free fall in the record')
+
+    t = free[:, col['Time']]
+    nTilt, iTilt = reversals(free[:, col['angle']], 2.0)
+    nLat, _ = reversals(free[:, col['vx']], 0.02*U)
+    if len(iTilt) >= 2:
+        period = 2*np.mean(np.diff(t[iTilt]))/T
+    else:
+        period = float('nan')
+    descent = -np.mean(free[:, col['vy']])/U
+    fall = (free[0, col['y']] - free[-1, col['y']])/L
+
+    share = float('nan')
+    srs = joined(args.case, 'strainRate', 'strainRateStatistics.dat')
+    if srs is not None:
+        _, sn, sd = srs
+        sc = {n: i for i, n in enumerate(sn)}
+        key = next((n for n in sn if n.lower().startswith('mean(mags')
+                    or n.lower() == 'mags'), None)
+        if key is not None:
+            ts, ss = sd[:, sc['Time']], sd[:, sc[key]]
+            keep = ts <= t[-1]
+            share = high_frequency_share(ts[keep], ss[keep], 1.0/T)
+
+    out = args.out or os.path.join(args.case, 'leafMotion.dat')
+    lines = [
+        ('tiltReversals', nTilt), ('lateralReversals', nLat),
+        ('periodStar', period), ('descentStar', descent),
+        ('fallStar', fall), ('highFrequencyShare', share),
+        ('freeFallEnd', t[-1]),
+    ]
+    with open(out, 'w') as f:
+        f.write('# leafMotion.py %s (block %d): L = %g m, U = %g m/s, '
+                'T = %g s\n' % (args.case, args.block, L, U, T))
+        for k, v in lines:
+            f.write('%-20s %s\n' % (k, v))
+    for k, v in lines:
+        print('%-20s %s' % (k, v))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
