@@ -265,11 +265,13 @@ Foam::scalar Foam::blockSystem::maxOverlap() const
 
     for (int a = 0; a < w.nBlocks(); ++a)
     {
-        const std::vector<clumpDEM::element>& ea = w.shapeOf(a).elements();
+        const clumpDEM::shape& sa = w.shapeOf(a);
+        const std::vector<clumpDEM::element>& ea = sa.elements();
+
+        // Element-wall
         for (int i = 0; i < static_cast<int>(ea.size()); ++i)
         {
             const clumpDEM::vector ca = w.elementCentre(a, i);
-
             for (const clumpDEM::wall& wl : walls_)
             {
                 maxDelta = max
@@ -278,11 +280,24 @@ Foam::scalar Foam::blockSystem::maxOverlap() const
                     ea[i].radius - wl.normal.dot(ca - wl.point)
                 );
             }
+        }
 
-            for (int b = a + 1; b < w.nBlocks(); ++b)
+        // Element-element of blocks whose bounding circles/spheres meet
+        for (int b = a + 1; b < w.nBlocks(); ++b)
+        {
+            const clumpDEM::shape& sb = w.shapeOf(b);
+            if
+            (
+                (w.blockAt(b).x - w.blockAt(a).x).norm()
+             >= sa.boundingRadius() + sb.boundingRadius()
+            )
             {
-                const std::vector<clumpDEM::element>& eb =
-                    w.shapeOf(b).elements();
+                continue;
+            }
+            const std::vector<clumpDEM::element>& eb = sb.elements();
+            for (int i = 0; i < static_cast<int>(ea.size()); ++i)
+            {
+                const clumpDEM::vector ca = w.elementCentre(a, i);
                 for (int j = 0; j < static_cast<int>(eb.size()); ++j)
                 {
                     const clumpDEM::vector cb = w.elementCentre(b, j);

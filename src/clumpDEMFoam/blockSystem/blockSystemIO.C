@@ -115,9 +115,8 @@ void Foam::blockSystem::writeTable() const
         put(k.x);
         if (nDim_ == 2)
         {
-            // Angle about z in (-180, 180]
-            const scalar sign = (k.q.w() < 0 ? -1 : 1);
-            os << ' ' << radToDeg(2*std::atan2(sign*k.q.z(), sign*k.q.w()));
+            // The core's continuous angle about z (counts whole turns)
+            os << ' ' << radToDeg(k.angle);
         }
         else
         {
