@@ -421,3 +421,39 @@ TEST(clumpDEMWorld, reducedModulusLowersSubSteps)
     EXPECT_NEAR(reb[0], reb[1], 1e-4);
     EXPECT_NEAR(reb[0], 0.5, 0.01);
 }
+
+
+TEST(clumpDEMWorld, torqueFreeSymmetricTopPrecesses)
+{
+    // Plate of 3 spheres along body x: axisymmetric, I_t about y and z.
+    // Torque free: L fixed, the symmetry axis e precesses about L at
+    // Omega = |L|/I_t (the gyroscopic term); kinetic energy constant
+    settings s;
+    s.gravity = vector::Zero();
+    world w(s);
+    w.addMaterial(makeMaterial(1000, 1e9, 0.25, 0.5, 0.5));
+    w.addShape(shape::named("plate", 0.1, 0.15, 3, "top", 3, 1));
+    const vector omega0(3, 1, 0.5);
+    w.addBlock(0, 0, vector::Zero(), identity(), vector::Zero(), omega0);
+    const world::block& k = w.blockAt(0);
+    const double It = k.inertiaBody(1, 1);
+    ASSERT_NEAR(k.inertiaBody(2, 2), It, 1e-9*It);
+    ASSERT_GT(std::abs(k.inertiaBody(0, 0) - It), 0.1*It);
+    const vector L = k.inertiaBody*omega0;
+    const double E0 = w.kineticEnergy();
+    const double T = 2.0, dt = 1e-4;
+    for (int i = 0; i < int(T/dt + 0.5); ++i) w.advance(dt);
+    EXPECT_EQ(w.lastSubSteps(), 1);
+    const vector e = w.blockAt(0).q*vector::UnitX();
+    const vector eExact =
+        Eigen::AngleAxisd(L.norm()/It*T, L.normalized())*vector::UnitX();
+    std::cout << "axis error " << (e - eExact).norm() << "\n";
+    EXPECT_LT((e - eExact).norm(), 1e-6) << "precession angle "
+        << L.norm()/It*T;
+    EXPECT_NEAR(w.kineticEnergy(), E0, 1e-8*E0);
+    // Without the gyroscopic term (omega held fixed) the axis would turn
+    // about omega0 instead: far from the exact one
+    const vector eWrong =
+        Eigen::AngleAxisd(omega0.norm()*T, omega0.normalized())*vector::UnitX();
+    EXPECT_GT((eWrong - eExact).norm(), 0.1);
+}
