@@ -91,6 +91,28 @@ def read_table(path):
     return header, lines, names, np.array(rows).reshape(len(rows), width)
 
 
+def read_segments(path):
+    """A table whose header is repeated after '# ===' breaks (PkSGS with
+    automatic bands writes new edges when its max is reached): a list of
+    (edges, rows), the rows of each part using its edges."""
+    parts, edges, rows = [], None, []
+    with open(path) as f:
+        for line in f:
+            if line.startswith('#'):
+                text = line[1:].strip()
+                if text.startswith('edges'):
+                    if rows:
+                        parts.append((edges, np.array(rows)))
+                        rows = []
+                    edges = np.array([float(x) for x in text.split()[1:]])
+                continue
+            if line.strip():
+                rows.append([float(x) for x in line.split()])
+    if rows:
+        parts.append((edges, np.array(rows)))
+    return parts
+
+
 def start_dirs(case, filename):
     """The files postProcessing/<name>/<start>/<filename>, grouped by
     function object name: {name: [paths sorted by start time]}."""
@@ -322,44 +344,66 @@ def fig_spectrum(cases, args, out):
     finish(fig, [ax], out, 'spectrum')
 
 
+def pksgs_parts(case):
+    """(edges, rows) parts of PkSGSDistribution.dat over the start times of
+    a restarted run (later start times replace the rows they overlap)."""
+    found = start_dirs(case, 'PkSGSDistribution.dat')
+    parts = []
+    for name in sorted(found):
+        for p in found[name]:
+            new = [(e, r) for e, r in read_segments(p) if e is not None]
+            if new:
+                t0 = new[0][1][0, 0]
+                parts = [(e, r[r[:, 0] < t0]) for e, r in parts]
+                parts = [(e, r) for e, r in parts if len(r)] + new
+        if parts:
+            return parts
+    raise MissingData(case + ': no PkSGSDistribution.dat with bands and rows')
+
+
 def fig_pksgs(cases, args, out):
     case = cases[0]
     L, U, T, dl = scales(case, args)
-    _, lines, names, rows = joined_table(case, 'PkSGSDistribution.dat')
-    edges = None
-    for line in lines:
-        if line.startswith('edges'):
-            edges = np.array([float(x) for x in line.split()[1:]])
-    if edges is None or not len(rows):
-        raise MissingData(case + ': PkSGSDistribution.dat without edges/rows')
+    parts = pksgs_parts(case)
     Pscale = U ** 3 / L
-    t = rows[:, 0] / T
-    frac = rows[:, 1:]
-    logb = np.allclose(np.diff(np.log(edges)), np.log(edges[1] / edges[0]))
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
-    bands = frac[:, 1:-1]
-    if len(t) > 1:
-        tt = np.concatenate([t, [t[-1] + (t[-1] - t[-2])]])
-    else:
-        tt = np.array([t[0], t[0] + 1])
-    mesh = a1.pcolormesh(tt, edges / Pscale, bands.T, cmap='viridis',
-                         shading='flat')
+    logb = all(e[0] > 0 and np.allclose(np.diff(np.log(e)),
+                                        np.log(e[1] / e[0])) for e, _ in parts)
+    vmax = max(np.max(r[:, 2:-1]) for _, r in parts)
+    allRows = []
+    for j, (edges, rows) in enumerate(parts):
+        t = rows[:, 0] / T
+        nxt = parts[j + 1][1][0, 0] / T if j + 1 < len(parts) else None
+        step = (t[-1] - t[-2]) if len(t) > 1 else (
+            (nxt - t[0]) if nxt else 1.0)
+        tt = np.concatenate([t, [nxt if nxt else t[-1] + step]])
+        mesh = a1.pcolormesh(tt, edges / Pscale, rows[:, 2:-1].T,
+                             cmap='viridis', shading='flat', vmin=0,
+                             vmax=vmax)
+        for r in rows:
+            allRows.append((edges, r))
     if logb:
         a1.set_yscale('log')
+    a1.set_ylim(min(e[0] for e, _ in parts) / Pscale,
+                max(e[-1] for e, _ in parts) / Pscale)
+    a1.set_xlim(parts[0][1][0, 0] / T, tt[-1])
     fig.colorbar(mesh, ax=a1, label='fraction of cells')
     a1.set_xlabel(units(dl, 't / T', 't [s]'))
     a1.set_ylabel(units(dl, 'P_kSGS L / U^3', 'P_kSGS [m^2/s^3]'))
-    a1.set_title('Distribution of P_kSGS over the cells (%s)'
-                 % label_of(case, 0, args), fontsize=9)
-    centres = (np.sqrt(edges[1:] * edges[:-1]) if logb
-               else 0.5 * (edges[1:] + edges[:-1]))
-    picks = np.unique(np.linspace(0, len(t) - 1, 4).round().astype(int))
+    a1.set_title('Distribution of P_kSGS over the cells (%s%s)'
+                 % (label_of(case, 0, args),
+                    ', %d band sets' % len(parts) if len(parts) > 1 else ''),
+                 fontsize=9)
+    picks = np.unique(np.linspace(0, len(allRows) - 1, 4).round().astype(int))
     for j, k in enumerate(picks):
-        a2.plot(centres / Pscale, bands[k], 'o-', ms=3,
+        edges, r = allRows[k]
+        centres = (np.sqrt(edges[1:] * edges[:-1]) if logb
+                   else 0.5 * (edges[1:] + edges[:-1]))
+        a2.plot(centres / Pscale, r[2:-1], 'o-', ms=3,
                 color=plt.cm.plasma(j / max(1, len(picks) - 1) * 0.85),
-                label='t/T = %.3g (below %.2g, above %.2g)'
-                % (t[k], frac[k, 0], frac[k, -1]) if dl else
-                't = %.3g s' % rows[k, 0])
+                label='%s (below %.2g, above %.2g)'
+                % (('t/T = %.3g' % (r[0] / T)) if dl else
+                   ('t = %.3g s' % r[0]), r[1], r[-1]))
     if logb:
         a2.set_xscale('log')
     a2.set_xlabel(a1.get_ylabel())

@@ -91,7 +91,7 @@ bool Foam::functionObjects::PkSGS::setBands
         {
             return false;
         }
-        hi = pMax;
+        hi = headroom_*pMax;
     }
     if (autoMin_)
     {
@@ -124,6 +124,11 @@ void Foam::functionObjects::PkSGS::writeFileHeader(Ostream& os)
 {
     const bandDistribution& bands = bandsPtr_();
 
+    if (writtenHeader_)
+    {
+        writeBreak(os);
+        writeHeader(os, "New bands: the automatic max was reached");
+    }
     writeHeader(os, "SGS energy production P = 2 nut S:S, S = symm(grad U)");
     writeHeader(os, "Distribution over the cells: each row sums to 1");
     writeHeaderValue(os, "U", fields_.UName());
@@ -187,6 +192,29 @@ void Foam::functionObjects::PkSGS::writeFileHeader(Ostream& os)
 }
 
 
+void Foam::functionObjects::PkSGS::writePendingWithoutBands(Ostream& os)
+{
+    writeHeader(os, "SGS energy production P = 2 nut S:S, S = symm(grad U)");
+    writeHeader
+    (
+        os,
+        "P = 0 in every counted cell at every write (laminar or quiescent):"
+        " no automatic bands; all weight below"
+    );
+    writeCommented(os, "Time");
+    writeTabbed(os, "below");
+    os  << endl;
+    for (const scalar t : pendingTimes_)
+    {
+        os  << setw(charWidth()) << Time::timeName(t) << tab
+            << setw(charWidth()) << scalar(1) << nl;
+    }
+    os.flush();
+    pendingTimes_.clear();
+    writtenHeader_ = true;
+}
+
+
 void Foam::functionObjects::PkSGS::writeRow
 (
     Ostream& os,
@@ -223,6 +251,7 @@ Foam::functionObjects::PkSGS::PkSGS
     min_(0),
     max_(0),
     decades_(6),
+    headroom_(10),
     volumeWeighting_(false),
     solid_(solidRule::weight),
     solidThreshold_(0.5),
@@ -262,6 +291,13 @@ bool Foam::functionObjects::PkSGS::read(const dictionary& dict)
     {
         FatalIOErrorInFunction(dict)
             << "Entry decades: must be > 0, got " << decades_
+            << exit(FatalIOError);
+    }
+    headroom_ = dict.getOrDefault<scalar>("headroom", 10);
+    if (!(headroom_ > 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry headroom: must be > 1, got " << headroom_
             << exit(FatalIOError);
     }
     if (!autoMin_ && !autoMax_ && !(max_ > min_))
@@ -348,14 +384,29 @@ bool Foam::functionObjects::PkSGS::write()
         return true;
     }
 
-    scalarField f(bandsPtr_->binWeights(P.primitiveField(), w));
-    Pstream::listCombineGather(f, plusEqOp<scalar>());
-    Pstream::listCombineScatter(f);
-    bandDistribution::normalise(f);
+    auto distribution = [&]()
+    {
+        scalarField f(bandsPtr_->binWeights(P.primitiveField(), w));
+        Pstream::listCombineGather(f, plusEqOp<scalar>());
+        Pstream::listCombineScatter(f);
+        bandDistribution::normalise(f);
+        return f;
+    };
+    scalarField f(distribution());
+
+    bool newHeader = !writtenHeader_;
+    if (autoMax_ && f.last() > 0)
+    {
+        // The automatic max was reached: new bands from the current field
+        bandsPtr_.clear();
+        setBands(P.primitiveField(), w);
+        f = distribution();
+        newHeader = true;
+    }
 
     if (writeToFile())
     {
-        if (!writtenHeader_)
+        if (newHeader)
         {
             writeFileHeader(file());
         }
@@ -376,6 +427,16 @@ bool Foam::functionObjects::PkSGS::write()
         << f.last() << endl;
 
     return true;
+}
+
+
+bool Foam::functionObjects::PkSGS::end()
+{
+    if (!pendingTimes_.empty() && writeToFile() && !writtenHeader_)
+    {
+        writePendingWithoutBands(file());
+    }
+    return fvMeshFunctionObject::end();
 }
 
 

@@ -41,13 +41,18 @@ Description
     Without a solid fraction field every cell is fluid.
 
     Bands: logarithmic (default) or linear; \c min and \c max are numbers or
-    the word \c automatic.  Automatic bounds are fixed once, at the first
-    write at which some counted cell has P > 0: max = the largest P of the
-    counted cells, min = max 10^(-decades) for logarithmic bands or the
-    smallest counted P for linear ones.  Rows written before that (P = 0
-    everywhere) have all their weight in "below".  The same edges are kept
-    for the whole run so that rows are comparable over time; cells that later
-    exceed the automatic max land in "above".
+    the word \c automatic.  Automatic bounds are set at the first write at
+    which some counted cell has P > 0: max = headroom x the largest P of the
+    counted cells (headroom default 10, one decade), min = max 10^(-decades)
+    for logarithmic bands or the smallest counted P for linear ones.  Rows
+    written before that (P = 0 everywhere, e.g. a laminar run) have all
+    their weight in "below"; if P stays 0 to the end the file holds only
+    those rows under a header without bands.  The edges are kept while they
+    hold the field: when a counted cell reaches the automatic max (weight in
+    "above"), the bands are set again from the current field and a new
+    header (after a "# ===" line, OpenFOAM's writeBreak) with the new edges
+    starts; the rows after a header use its edges.  With both bounds given
+    the edges never change.
 
 Usage
     Example of function object specification (system/controlDict):
@@ -63,6 +68,7 @@ Usage
         min             automatic;  // or a value [m2/s3]
         max             automatic;
         decades         6;
+        headroom        10;
         weighting       cells;
         solid           weight;
     }
@@ -82,6 +88,7 @@ Usage
         min           | lowest band edge or automatic        | no       | automatic
         max           | highest band edge or automatic       | no       | automatic
         decades       | automatic log range max/min = 10^decades | no   | 6
+        headroom      | automatic max / largest P when set (> 1) | no   | 10
         weighting     | cells or volume                      | no       | cells
         solid         | weight, exclude or ignore            | no       | weight
         solidThreshold| phi at or above which exclude drops a cell | no | 0.5
@@ -157,6 +164,9 @@ private:
         //- Automatic logarithmic range (decades)
         scalar decades_;
 
+        //- Automatic max / largest P
+        scalar headroom_;
+
         //- Volume weighting?
         bool volumeWeighting_;
 
@@ -180,8 +190,13 @@ private:
         //  false when automatic and no counted cell has P > 0 yet
         bool setBands(const scalarField& P, const scalarField& w);
 
-        //- Write the header (band edges) once the bands are known
+        //- Write the header (band edges) once the bands are known; a
+        //- writeBreak before it when it is not the first
         void writeFileHeader(Ostream& os);
+
+        //- Write the header of a table without bands and the pending rows
+        //- (P = 0 in every counted cell so far)
+        void writePendingWithoutBands(Ostream& os);
 
         //- Write one row
         void writeRow(Ostream& os, const scalar t, const scalarField& f);
@@ -224,6 +239,9 @@ public:
 
         //- Write the field (at write times) and a row of the distribution
         virtual bool write();
+
+        //- Write the pending rows if the bands were never set
+        virtual bool end();
 };
 
 

@@ -10,13 +10,19 @@ and nut to round-off on every cell.  Also checks that every row of each
 distribution table sums to 1 and equals the binning of the written P field
 with the edges and weights the header states.
 
+Also: automatic bands set again when P grows (the channel is driven by
+fvOptions meanVelocityForce; each row is binned with the edges of its part of
+the table), the alpha weighting/exclusion and cellZone of the post-processing
+pass, the ready-made includes, the near-bed line sample and a laminar run
+(no nut: P = 0, the table holds only "below" rows).
+
 Usage: check.py <case dir>; exit 0 when all checks pass."""
 import glob
 import os
 import sys
 import numpy as np
-from regressionTools import read_internal_field, read_table, check, \
-    report, failures
+from regressionTools import read_internal_field, read_table, \
+    read_segments, check, report, failures
 
 NX, NY, DX, DEPTH = 24, 16, 1.0 / 16, 0.0625
 N = NX * NY
@@ -62,6 +68,21 @@ def edges_of(header):
     raise RuntimeError('no edges in header')
 
 
+def segments(case, name):
+    paths = glob.glob(os.path.join(case, 'postProcessing', name, '*',
+                                   'PkSGSDistribution.dat'))
+    return read_segments(paths[0]) if len(paths) == 1 else []
+
+
+def row_and_edges(parts, t):
+    """The row at time t and the band edges it uses."""
+    for edges, rows in parts:
+        i = np.argmin(abs(rows[:, 0] - t))
+        if abs(rows[i, 0] - t) < 1e-9:
+            return rows[i], edges
+    raise RuntimeError('no row at t = %g' % t)
+
+
 def row_at(rows, t):
     i = np.argmin(abs(rows[:, 0] - t))
     if abs(rows[i, 0] - t) > 1e-9:
@@ -74,14 +95,8 @@ def main(case):
                    if os.path.isfile(os.path.join(case, d, 'PkSGS')))
     check('number of written times with PkSGS', len(times), 2, 2)
 
-    _, dist, dhead = table(case, 'PkSGS1', 'PkSGSDistribution.dat')
     _, stat, _ = table(case, 'strainRate1', 'strainRateStatistics.dat')
-    check('PkSGS1 rows (one per time step)', len(dist), 20, 20)
     check('strainRate1 rows (one per time step)', len(stat), 20, 20)
-    if len(dist):
-        check('PkSGS1 max |row sum - 1|',
-              np.max(abs(dist[:, 1:].sum(axis=1) - 1)), 0, 1e-12)
-    edges = edges_of(dhead)
 
     for t in times:
         U = read_internal_field(os.path.join(case, t, 'U'), N)
@@ -106,9 +121,27 @@ def main(case):
         check('t=%s mean P rel. error' % t, row[5] / Pref.mean() - 1,
               -TOL, TOL)
 
-        f = bins(P, np.ones(N), edges)
-        check('t=%s distribution vs independent binning' % t,
-              np.max(abs(row_at(dist, float(t))[1:] - f)), 0, 1e-12)
+        for name in ('PkSGS1', 'PkSGSgrowing'):
+            row, edges = row_and_edges(segments(case, name), float(t))
+            check('t=%s %s distribution vs independent binning' % (t, name),
+                  np.max(abs(row[1:] - bins(P, np.ones(N), edges))), 0, 1e-12)
+
+    # Automatic bands are set again when the max is reached (P grows here)
+    for name, headroom, decades in (('PkSGS1', 10, 4),
+                                    ('PkSGSgrowing', 1.05, 3)):
+        parts = segments(case, name)
+        allRows = np.vstack([r for _, r in parts])
+        check(name + ' rows (one per time step)', len(allRows), 20, 20)
+        check(name + ' max |row sum - 1|',
+              np.max(abs(allRows[:, 1:].sum(axis=1) - 1)), 0, 1e-12)
+        check(name + ' max fraction above the automatic max',
+              np.max(allRows[:, -1]), 0, 0)
+        check(name + ' band sets (P_max grows 11x)', len(parts),
+              2 if headroom == 10 else 5, 2 if headroom == 10 else 20)
+        for edges, _ in parts:
+            ratio = edges[-1] / edges[0]
+            if abs(ratio / 10 ** decades - 1) > 1e-9:
+                check(name + ' edges max/min = 10^decades', ratio, 0, 0)
 
     # The ready-made includes etc/caseDicts/lesStatistics, nearBedVelocity
     _, rows, _ = table(case, 'PkSGS', 'PkSGSDistribution.dat')
@@ -167,6 +200,20 @@ def main(case):
               rows[-1, 4] / (np.sum(w * nut) / w.sum()) - 1, -TOL, TOL)
         check('fluid-weighted mean|S| differs from the plain mean',
               abs(rows[-1, 2] / magS.mean() - 1), 1e-3, 1)
+
+    # Laminar run: no nut field
+    lam = os.path.join(case, 'laminar')
+    names, rows, head = table(lam, 'PkSGS1', 'PkSGSDistribution.dat')
+    check('laminar: PkSGS rows (5 steps)', len(rows), 5, 5)
+    if len(rows):
+        check('laminar: PkSGS columns Time below', len(names), 2, 2)
+        check('laminar: all weight below', np.min(rows[:, 1]), 1, 1)
+        check('laminar: header says no bands',
+              float(any('no automatic bands' in h for h in head)), 1, 1)
+    _, rows, _ = table(lam, 'strainRate1', 'strainRateStatistics.dat')
+    if len(rows):
+        check('laminar: mean nut, mean P', np.max(abs(rows[:, 4:6])), 0, 0)
+        check('laminar: mean|S| > 0', np.min(rows[:, 2]), 0.1, 100)
 
     i, j = np.meshgrid(np.arange(NX), np.arange(NY))
     x, y = ((i.ravel() + 0.5) * DX, (j.ravel() + 0.5) * DX)
