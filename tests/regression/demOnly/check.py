@@ -8,6 +8,7 @@ PASS/FAIL lines that name the quantity, its value and the allowed range.
     check.py impact   case R V rho E nu scale e law nDim depth
     check.py slide    case theta mu g
     check.py stick    case theta
+    check.py oblique  case R vn vt mu e nDim
     check.py pile     case xmin xmax ymin ymax R rho E nu scale depth V nEl
     check.py restart  caseA caseB time
 
@@ -152,6 +153,24 @@ def checkImpact(case, R, V, rho, E, nu, scale, e, law, nDim, depth):
     report("%s: restitution" % case, eMeas, e*0.99, e*1.01)
 
 
+def checkOblique(case, R, vn, vt, mu, e, nDim):
+    """Oblique impact on the floor y = 0 that slides throughout (Chung & Ooi
+    2011 test 4; method.md section 7): the friction impulse mu (1 + e) m vn
+    gives vt' = vt - mu (1 + e) vn and the spin
+    omega' = -mu (1 + e) vn R m / I, I = 2/5 m R^2 (sphere), 1/2 m R^2 (disc)"""
+    t, x, v, w, _ = columns(table(case)[0], nDim)
+    after = np.nonzero(R - x[:, 1] > 0)[0][-1] + 1
+    k = 2.5 if nDim == 3 else 2.0
+    vtExp = vt - mu*(1 + e)*vn
+    wExp = -k*mu*(1 + e)*vn/R
+    report("%s: rebound normal velocity / vn" % case, v[after, 1]/vn,
+           e*0.99, e*1.01)
+    report("%s: rebound tangential velocity [m/s]" % case, v[after, 0],
+           vtExp - 0.01*abs(vtExp), vtExp + 0.01*abs(vtExp))
+    report("%s: rebound spin [rad/s]" % case, w[after, 2],
+           wExp - 0.01*abs(wExp), wExp + 0.01*abs(wExp))
+
+
 def checkSlide(case, theta, mu, g):
     """Plate sliding down a ramp of angle theta: a = g (sin - mu cos)"""
     th = math.radians(theta)
@@ -241,6 +260,8 @@ if __name__ == "__main__":
                     int(args[9]), float(args[10]))
     elif cmd == "slide":
         checkSlide(args[0], *map(float, args[1:4]))
+    elif cmd == "oblique":
+        checkOblique(args[0], *map(float, args[1:6]), int(args[6]))
     elif cmd == "stick":
         checkStick(args[0], float(args[1]))
     elif cmd == "pile":
