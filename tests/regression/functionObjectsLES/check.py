@@ -16,7 +16,9 @@ the table), the alpha weighting/exclusion and cellZone of the post-processing
 pass, the ready-made includes, the near-bed line sample and a laminar run
 (no nut: P = 0, the table holds only "below" rows).
 
-Usage: check.py <case dir>; exit 0 when all checks pass."""
+Usage: check.py <case dir> [-parallel]; exit 0 when all checks pass
+(-parallel: only the checks at the written times, for a reconstructed run on
+2 processors)."""
 import glob
 import os
 import sys
@@ -90,41 +92,49 @@ def row_at(rows, t):
     return rows[i]
 
 
-def main(case):
+def check_times(case, tag=''):
+    """P, |S| averages and distributions at the written times against the
+    independent recomputation; returns the written times."""
     times = sorted(d for d in os.listdir(case)
                    if os.path.isfile(os.path.join(case, d, 'PkSGS')))
-    check('number of written times with PkSGS', len(times), 2, 2)
+    check(tag + 'number of written times with PkSGS', len(times), 2, 2)
 
     _, stat, _ = table(case, 'strainRate1', 'strainRateStatistics.dat')
-    check('strainRate1 rows (one per time step)', len(stat), 20, 20)
+    check(tag + 'strainRate1 rows (one per time step)', len(stat), 20, 20)
 
     for t in times:
+        t_ = tag + 't=' + t
         U = read_internal_field(os.path.join(case, t, 'U'), N)
         nut = read_internal_field(os.path.join(case, t, 'nut'), N)
         P = read_internal_field(os.path.join(case, t, 'PkSGS'), N)
         SS = strain(U)
         Pref = 2 * nut * SS
         scale = np.max(abs(Pref))
-        check('t=%s max|P - 2 nut S:S| / max P (all cells)' % t,
+        check(t_ + ' max|P - 2 nut S:S| / max P (all cells)',
               np.max(abs(P - Pref)) / scale, 0, TOL)
-        check('t=%s max P (must be a real LES field)' % t, scale, 1e-4, 1)
+        check(t_ + ' max P (must be a real LES field)', scale, 1e-4, 1)
 
         magS = np.sqrt(2 * SS)
         row = row_at(stat, float(t))
-        check('t=%s fluidVolume' % t, row[1] / (N * V) - 1, -TOL, TOL)
-        check('t=%s mean|S| rel. error' % t, row[2] / magS.mean() - 1,
+        check(t_ + ' fluidVolume', row[1] / (N * V) - 1, -TOL, TOL)
+        check(t_ + ' mean|S| rel. error', row[2] / magS.mean() - 1,
               -TOL, TOL)
-        check('t=%s max|S| rel. error' % t, row[3] / magS.max() - 1,
+        check(t_ + ' max|S| rel. error', row[3] / magS.max() - 1,
               -TOL, TOL)
-        check('t=%s mean nut rel. error' % t, row[4] / nut.mean() - 1,
+        check(t_ + ' mean nut rel. error', row[4] / nut.mean() - 1,
               -TOL, TOL)
-        check('t=%s mean P rel. error' % t, row[5] / Pref.mean() - 1,
+        check(t_ + ' mean P rel. error', row[5] / Pref.mean() - 1,
               -TOL, TOL)
 
         for name in ('PkSGS1', 'PkSGSgrowing'):
             row, edges = row_and_edges(segments(case, name), float(t))
-            check('t=%s %s distribution vs independent binning' % (t, name),
+            check('%s %s distribution vs independent binning' % (t_, name),
                   np.max(abs(row[1:] - bins(P, np.ones(N), edges))), 0, 1e-12)
+    return times, stat
+
+
+def main(case):
+    times, stat = check_times(case)
 
     # Automatic bands are set again when the max is reached (P grows here)
     for name, headroom, decades in (('PkSGS1', 10, 4),
@@ -231,4 +241,8 @@ def main(case):
 
 
 if __name__ == '__main__':
+    if len(sys.argv) > 2 and sys.argv[2] == '-parallel':
+        # a run on 2 processors, reconstructed: the same exact agreement
+        check_times(sys.argv[1], 'parallel: ')
+        sys.exit(report('parallel checks'))
     sys.exit(main(sys.argv[1]))
