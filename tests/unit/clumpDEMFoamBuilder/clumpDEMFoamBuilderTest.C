@@ -75,7 +75,7 @@ clumpDEM::settings settings2D(const dictionary& d)
 // Build a 2D world from base2D + extra text; the builder is returned too
 struct built
 {
-    dictionary dict;
+    std::unique_ptr<dictionary> dict;   // on the heap: the builder refers to it
     std::unique_ptr<clumpDEM::world> w;
     std::unique_ptr<blockBuilder> b;
 };
@@ -83,10 +83,31 @@ struct built
 built build2D(const std::string& extra)
 {
     built r;
-    r.dict = parse(std::string(base2D) + extra);
-    r.w.reset(new clumpDEM::world(settings2D(r.dict)));
-    r.b.reset(new blockBuilder(r.dict, 2, 0.01, 0.005));
+    r.dict.reset(new dictionary(parse(std::string(base2D) + extra)));
+    r.w.reset(new clumpDEM::world(settings2D(*r.dict)));
+    r.b.reset(new blockBuilder(*r.dict, 2, 0.01, 0.005));
     r.b->build(*r.w, box(), nullptr);
+    return r;
+}
+
+
+// Build a 3D world (unit cube walls) from the whole text
+built build3D(const std::string& text)
+{
+    built r;
+    r.dict.reset(new dictionary(parse(text)));
+    r.w.reset
+    (
+        new clumpDEM::world
+        (
+            blockBuilder::readSettings(*r.dict, 3, 1, vector(0, 0, -9.81))
+        )
+    );
+    r.b.reset(new blockBuilder(*r.dict, 3, 1, 0));
+    std::vector<clumpDEM::wall> walls(box());
+    walls.push_back({"back", clumpDEM::vector(0, 0, 0), clumpDEM::vector(0, 0, 1)});
+    walls.push_back({"front", clumpDEM::vector(0, 0, 1), clumpDEM::vector(0, 0, -1)});
+    r.b->build(*r.w, walls, nullptr);
     return r;
 }
 
@@ -212,16 +233,8 @@ TEST(clumpDEMFoamBuilder, orientation3DAxisAngleAndQuaternion)
         "  axis (0 1 0); angle 90; }"
         "{ shape plate4; material concrete; position (0.7 0.5 0.5);"
         "  quaternion (0.7071067811865476 0 0.7071067811865476 0); } );";
-    const dictionary d(parse(text));
-    clumpDEM::world w
-    (
-        blockBuilder::readSettings(d, 3, 1, vector(0, 0, -9.81))
-    );
-    blockBuilder b(d, 3, 1, 0);
-    std::vector<clumpDEM::wall> walls(box());
-    walls.push_back({"back", clumpDEM::vector(0, 0, 0), clumpDEM::vector(0, 0, 1)});
-    walls.push_back({"front", clumpDEM::vector(0, 0, 1), clumpDEM::vector(0, 0, -1)});
-    b.build(w, walls, nullptr);
+    built r = build3D(text);
+    const clumpDEM::world& w = *r.w;
 
     // 90 deg about y takes +x to -z, for both ways of giving it
     for (int k = 0; k < 2; ++k)
@@ -291,16 +304,8 @@ TEST(clumpDEMFoamBuilder, generator3DRandomRotations)
     const std::string text = std::string(base2D) +
         "generate { shape x5; material concrete; number 20;"
         " boxMin (0.1 0.1 0.1); boxMax (0.9 0.9 0.9); seed 2; angle random; }";
-    const dictionary d(parse(text));
-    clumpDEM::world w
-    (
-        blockBuilder::readSettings(d, 3, 1, vector(0, 0, -9.81))
-    );
-    blockBuilder b(d, 3, 1, 0);
-    std::vector<clumpDEM::wall> walls(box());
-    walls.push_back({"back", clumpDEM::vector(0, 0, 0), clumpDEM::vector(0, 0, 1)});
-    walls.push_back({"front", clumpDEM::vector(0, 0, 1), clumpDEM::vector(0, 0, -1)});
-    b.build(w, walls, nullptr);
+    built r = build3D(text);
+    const clumpDEM::world& w = *r.w;
     ASSERT_EQ(w.nBlocks(), 20);
 
     // Unit quaternions, spread over all rotations: the mean of the rotated
