@@ -231,7 +231,8 @@ def rotate(names, row, offsets):
 
 def tilt(names, rows):
     if 'angle' in names:
-        return column(names, rows, 'angle')
+        # unwrapped again: a restarted run starts its angles in (-180, 180]
+        return np.degrees(np.unwrap(np.radians(column(names, rows, 'angle'))))
     qw = np.clip(abs(column(names, rows, 'qw')), 0, 1)
     return np.degrees(2 * np.arccos(qw))
 

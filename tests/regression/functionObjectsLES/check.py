@@ -23,8 +23,13 @@ import glob
 import os
 import sys
 import numpy as np
-from regressionTools import read_internal_field, read_table, \
-    read_segments, check, report, failures
+from regressionTools import read_internal_field, read_table, check, \
+    report, failures
+
+# the band sets of a PkSGS table, read as tools/plotBlockSettling.py reads them
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                '..', '..', '..', 'tools'))
+from plotBlockSettling import read_segments     # noqa: E402
 
 NX, NY, DX, DEPTH = 24, 16, 1.0 / 16, 0.0625
 N = NX * NY

@@ -55,26 +55,6 @@ def read_table(path):
     return names, np.array(rows), header
 
 
-def read_segments(path):
-    """A PkSGS distribution table whose header may repeat (new automatic
-    bands after a '# ===' break): a list of (edges, rows)."""
-    parts, edges, rows = [], None, []
-    for line in open(path):
-        if line.startswith('#'):
-            text = line[1:].strip()
-            if text.startswith('edges'):
-                if rows:
-                    parts.append((edges, np.array(rows)))
-                    rows = []
-                edges = np.array([float(x) for x in text.split()[1:]])
-            continue
-        if line.strip():
-            rows.append([float(x) for x in line.split()])
-    if rows:
-        parts.append((edges, np.array(rows)))
-    return parts
-
-
 def write_field(path, name, cls, dims, values, boundary):
     """Write a field with a nonuniform internalField."""
     with open(path, 'w') as f:
