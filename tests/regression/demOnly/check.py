@@ -134,9 +134,11 @@ def checkImpact(case, R, V, rho, E, nu, scale, e, law, nDim, depth):
     dMax = overlap.max()
     dt = t[1] - t[0]
 
+    if law == "hertzMindlin" and e < 1:
+        # Damped Hertz: only the restitution has a closed target
+        report("%s: restitution" % case, eMeas, e*0.99, e*1.01)
+        return
     if law == "hertzMindlin":
-        if e < 1:
-            print("hertzMindlin damped overlap not checked")
         dExp = dH
         tc = 2.87*(m*m/(R*Es*Es*V))**0.2
         tMeas = inContact.sum()*dt
