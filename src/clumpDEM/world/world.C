@@ -499,75 +499,76 @@ void clumpDEM::world::advance(double dt)
 }
 
 
+void clumpDEM::world::kick(int b, double hh)
+{
+    // Half-step impulse of the forces at the current positions
+    block& k = blocks_[b];
+    fSum_[b] += hh*force_[b];
+    tSum_[b] += hh*torque_[b];
+    if (k.fixed) return;
+    const vector F = force_[b] + k.fExt + k.mass*settings_.gravity;
+    const vector T = torque_[b] + k.tExt;
+    k.v += (hh/k.mass)*F;
+    if (settings_.nDim == 2)
+    {
+        k.v.z() = 0;
+        k.omega.z() += hh*T.z()/k.inertiaBody(2, 2);
+    }
+    else
+    {
+        const tensor& R = rot_[b];
+        const vector L = R*(k.inertiaBody*(R.transpose()*k.omega)) + hh*T;
+        k.omega = R*(invIBody_[b]*(R.transpose()*L));
+    }
+}
+
+
+void clumpDEM::world::drift(int b, double h)
+{
+    // Free motion over h: translation, and rotation with the angular
+    // momentum L held (3D: midpoint rotation, omega = I_w(q)^-1 L)
+    block& k = blocks_[b];
+    if (k.fixed) return;
+    k.x += h*k.v;
+    if (settings_.nDim == 2)
+    {
+        k.angle += h*k.omega.z();
+        k.q = quaternion(Eigen::AngleAxisd(k.angle, vector::UnitZ()));
+    }
+    else
+    {
+        const tensor& R = rot_[b];
+        const vector L = R*(k.inertiaBody*(R.transpose()*k.omega));
+        const double a0 = 0.5*h*k.omega.norm();
+        const quaternion qHalf =
+            a0 > 0
+          ? quaternion(Eigen::AngleAxisd(a0, k.omega.normalized()))*k.q
+          : k.q;
+        const vector wHalf = invInertiaWorld(b, qHalf.normalized())*L;
+        const double a1 = wHalf.norm()*h;
+        if (a1 > 0)
+        {
+            k.q =
+                (
+                    quaternion(Eigen::AngleAxisd(a1, wHalf.normalized()))*k.q
+                ).normalized();
+        }
+        k.omega = invInertiaWorld(b, k.q)*L;
+    }
+    rot_[b] = k.q.toRotationMatrix();
+}
+
+
 void clumpDEM::world::subStep(double h)
 {
-    const bool twoD = settings_.nDim == 2;
-    const double hh = 0.5*h;
-
-    // Kick and drift
     for (int b = 0; b < nBlocks(); ++b)
     {
-        block& k = blocks_[b];
-        fSum_[b] += hh*force_[b];
-        tSum_[b] += hh*torque_[b];
-        if (k.fixed) continue;
-        const vector F = force_[b] + k.fExt + k.mass*settings_.gravity;
-        const vector T = torque_[b] + k.tExt;
-        k.v += (hh/k.mass)*F;
-        k.x += h*k.v;
-        if (twoD)
-        {
-            k.v.z() = 0;
-            k.omega.z() += hh*T.z()/k.inertiaBody(2, 2);
-            k.angle += h*k.omega.z();
-            k.q = quaternion(Eigen::AngleAxisd(k.angle, vector::UnitZ()));
-        }
-        else
-        {
-            const tensor R = rot_[b];
-            const vector L = R*(k.inertiaBody*(R.transpose()*k.omega)) + hh*T;
-            const vector w0 = invInertiaWorld(b, k.q)*L;
-            const double a0 = w0.norm()*hh;
-            const quaternion qHalf =
-                a0 > 0
-              ? quaternion(Eigen::AngleAxisd(a0, w0.normalized()))*k.q
-              : k.q;
-            const vector wHalf = invInertiaWorld(b, qHalf.normalized())*L;
-            const double a1 = wHalf.norm()*h;
-            if (a1 > 0)
-            {
-                k.q = (quaternion(Eigen::AngleAxisd(a1, wHalf.normalized()))*k.q).normalized();
-            }
-            k.omega = invInertiaWorld(b, k.q)*L;
-        }
-        rot_[b] = k.q.toRotationMatrix();
+        kick(b, 0.5*h);
+        drift(b, h);
     }
-
     computeForces(h);
     ++nSubSteps_;
-
-    // Kick
-    for (int b = 0; b < nBlocks(); ++b)
-    {
-        block& k = blocks_[b];
-        fSum_[b] += hh*force_[b];
-        tSum_[b] += hh*torque_[b];
-        if (k.fixed) continue;
-        const vector F = force_[b] + k.fExt + k.mass*settings_.gravity;
-        const vector T = torque_[b] + k.tExt;
-        k.v += (hh/k.mass)*F;
-        if (twoD)
-        {
-            k.v.z() = 0;
-            k.omega.z() += hh*T.z()/k.inertiaBody(2, 2);
-        }
-        else
-        {
-            const tensor& R = rot_[b];
-            const vector L = R*(k.inertiaBody*(R.transpose()*k.omega)) + hh*T;
-            k.omega = R*(invIBody_[b]*(R.transpose()*L));
-        }
-    }
+    for (int b = 0; b < nBlocks(); ++b) kick(b, 0.5*h);
 }
 
 

@@ -170,6 +170,8 @@ private:
     contactCoeffs coeffsFor(int i, int j) const;
     const contact* findOld(int i, int j) const;
     void subStep(double h);
+    void kick(int b, double hh);
+    void drift(int b, double h);
     void syncOrientation();
     tensor invInertiaWorld(int b, const quaternion& q) const;
 
