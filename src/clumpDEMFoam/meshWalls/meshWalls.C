@@ -97,8 +97,10 @@ std::vector<clumpDEM::wall> Foam::meshWalls::planes
 
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
 
-    // Pieces of this processor's faces
+    // Pieces of this processor's faces; a patch with more than maxPlanes
+    // pieces is curved (stop there: no quadratic cost on curved walls)
     std::vector<piece> local;
+    boolList curved(patches.size(), false);
     forAll(patches, patchi)
     {
         const polyPatch& pp = patches[patchi];
@@ -110,6 +112,7 @@ std::vector<clumpDEM::wall> Foam::meshWalls::planes
         {
             continue;
         }
+        const size_t start = local.size();
         const vectorField Sfs(pp.faceAreas());
         const vectorField Cfs(pp.faceCentres());
         forAll(pp, facei)
@@ -127,8 +130,16 @@ std::vector<clumpDEM::wall> Foam::meshWalls::planes
                 normalTol,
                 offsetTol
             );
+            if (label(local.size() - start) > maxPlanes)
+            {
+                curved[patchi] = true;
+                local.resize(start);
+                break;
+            }
         }
     }
+    Pstream::listCombineGather(curved, orEqOp<bool>());
+    Pstream::listCombineScatter(curved);
 
     // Gather all processors' pieces; every processor merges them alike
     List<List<scalar>> allData(Pstream::nProcs());
@@ -159,7 +170,10 @@ std::vector<clumpDEM::wall> Foam::meshWalls::planes
                 vector(data[i + 2], data[i + 3], data[i + 4]),
                 vector(data[i + 5], data[i + 6], data[i + 7])
             };
-            addTo(global, p, normalTol, offsetTol);
+            if (!curved[p.patchi])
+            {
+                addTo(global, p, normalTol, offsetTol);
+            }
         }
     }
 
@@ -190,12 +204,13 @@ std::vector<clumpDEM::wall> Foam::meshWalls::planes
     }
     forAll(nPieces, patchi)
     {
-        if (nPieces[patchi] > maxPlanes)
+        if (nPieces[patchi] > maxPlanes || curved[patchi])
         {
+            curved[patchi] = true;
             WarningInFunction
-                << "wall patch " << patches[patchi].name() << " has "
-                << nPieces[patchi] << " planar pieces (more than maxPlanes "
-                << maxPlanes << "): taken as curved, NOT a DEM wall."
+                << "wall patch " << patches[patchi].name() << " has more"
+                << " than maxPlanes = " << maxPlanes << " planar pieces:"
+                << " taken as curved, NOT a DEM wall."
                 << " Give it as planes in blockProperties." << endl;
         }
     }
@@ -205,7 +220,7 @@ std::vector<clumpDEM::wall> Foam::meshWalls::planes
     labelList count(patches.size(), Zero);
     for (const piece& p : global)
     {
-        if (nPieces[p.patchi] > maxPlanes)
+        if (curved[p.patchi])
         {
             continue;
         }
