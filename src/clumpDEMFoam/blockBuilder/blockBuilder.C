@@ -305,9 +305,10 @@ clumpDEM::quaternion Foam::blockBuilder::readOrientation
     const dictionary& d
 ) const
 {
-    if (d.found("quaternion"))
+    const word qKey(d.found("orientation") ? "orientation" : "quaternion");
+    if (d.found(qKey))
     {
-        const FixedList<scalar, 4> c = d.get<FixedList<scalar, 4>>("quaternion");
+        const FixedList<scalar, 4> c = d.get<FixedList<scalar, 4>>(qKey);
         clumpDEM::quaternion q(c[0], c[1], c[2], c[3]);
         if (q.norm() < VSMALL)
         {

@@ -87,6 +87,7 @@ Usage
             angle       5;              // [deg] about axis (default z)
             // axis     (0 0 1);        // 3D only
             // quaternion (1 0 0 0);    // 3D: (w x y z) instead of angle
+                                        // (keyword orientation also read)
             velocity    (0 0 0);        // optional
             omega       (0 0 0);        // optional [rad/s]
             fixed       false;          // optional: never moves

@@ -232,7 +232,7 @@ TEST(clumpDEMFoamBuilder, orientation3DAxisAngleAndQuaternion)
         "{ shape plate4; material concrete; position (0.3 0.5 0.5);"
         "  axis (0 1 0); angle 90; }"
         "{ shape plate4; material concrete; position (0.7 0.5 0.5);"
-        "  quaternion (0.7071067811865476 0 0.7071067811865476 0); } );";
+        "  orientation (0.7071067811865476 0 0.7071067811865476 0); } );";
     built r = build3D(text);
     const clumpDEM::world& w = *r.w;
 
