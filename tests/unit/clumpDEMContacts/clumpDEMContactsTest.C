@@ -149,20 +149,21 @@ TEST(clumpDEMContacts, chungOoi2SphereOnPlane)
 }
 
 
-TEST(clumpDEMContacts, chungOoi3RestitutionHertz)
+TEST(clumpDEMContacts, chungOoi3Restitution)
 {
     // R = 2.5 mm, v = 3.9 m/s, Al oxide and cast iron, e = 0.2 ... 1.0
     const sphereCase cases[2] =
         {{"Al oxide", 3.8e11, 0.23, 4000}, {"cast iron", 1.0e11, 0.25, 7000}};
+    for (const std::string law : {"hertzMindlin", "linearSpringDashpot"})
     for (const sphereCase& c : cases)
     {
         for (double e : {0.2, 0.4, 0.6, 0.8, 1.0})
         {
             const double R = 2.5e-3, v = 3.9, h = 2e-9;
-            auto w = singleElementWorld("hertzMindlin", 3, makeMaterial(c.rho, c.E, c.nu, 0, e), R, h, true, v);
+            auto w = singleElementWorld(law, 3, makeMaterial(c.rho, c.E, c.nu, 0, e), R, h, true, v);
             w->addBlock(0, 0, vector(0, R + 0.5*v*h, 0), identity(), vector(0, -v, 0), vector::Zero());
             const impact r = runImpact(*w, 0, h, 10000000);
-            EXPECT_NEAR(r.v.y()/v, e, 1e-3) << c.name << " e = " << e;
+            EXPECT_NEAR(r.v.y()/v, e, 1e-3) << law << ' ' << c.name << " e = " << e;
         }
     }
     // Speed independent: the same damping at 10x lower speed
