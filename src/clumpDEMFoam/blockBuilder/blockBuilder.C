@@ -9,6 +9,7 @@
 #include "FixedList.H"
 #include "Pstream.H"
 
+#include <algorithm>
 #include <sstream>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -26,14 +27,15 @@ std::string str(const clumpDEM::vector& v)
 }
 
 
-// Check a scalar entry against (lo, hi) bounds, before any work
+// A scalar entry that must be > 0, checked before any work
 scalar positiveEntry(const dictionary& d, const word& key)
 {
     const scalar v = d.get<scalar>(key);
     if (!(v > 0))
     {
         FatalIOErrorInFunction(d)
-            << "entry " << key << " = " << v << " must be > 0" << exit(FatalIOError);
+            << "entry " << key << " = " << v << " must be > 0"
+            << exit(FatalIOError);
     }
     return v;
 }
@@ -90,11 +92,17 @@ clumpDEM::settings Foam::blockBuilder::readSettings
     s.overlapTolerance =
         d.getOrDefault<scalar>("overlapTolerance", s.overlapTolerance);
 
-    if (s.contactModel != "linearSpringDashpot" && s.contactModel != "hertzMindlin")
+    const std::vector<std::string> models(clumpDEM::contactModel::names());
+    if (std::find(models.begin(), models.end(), s.contactModel) == models.end())
     {
+        std::string valid;
+        for (const std::string& m : models)
+        {
+            valid += ' ' + m;
+        }
         FatalIOErrorInFunction(d)
-            << "unknown contactModel " << s.contactModel
-            << "; valid: linearSpringDashpot hertzMindlin" << exit(FatalIOError);
+            << "unknown contactModel " << s.contactModel << "; valid:"
+            << valid.c_str() << exit(FatalIOError);
     }
     if (s.youngsModulusScale > 1 || s.fixedStep < 0)
     {
@@ -103,6 +111,7 @@ clumpDEM::settings Foam::blockBuilder::readSettings
             << " must be in (0, 1], fixedStep " << s.fixedStep
             << " must be >= 0" << exit(FatalIOError);
     }
+    callDEM(d, "dem", [&]{ s.validate(); });
     return s;
 }
 
@@ -121,7 +130,8 @@ std::vector<clumpDEM::wall> Foam::blockBuilder::readWalls() const
         {
             FatalIOErrorInFunction(*wallsDict)
                 << "walls: entry " << e.keyword()
-                << " is not a dictionary { point (..); normal (..); }" << exit(FatalIOError);
+                << " is not a dictionary { point (..); normal (..); }"
+                << exit(FatalIOError);
         }
         const dictionary& d = e.dict();
         const vector p = d.get<vector>("point");
@@ -129,7 +139,8 @@ std::vector<clumpDEM::wall> Foam::blockBuilder::readWalls() const
         if (mag(n) < VSMALL)
         {
             FatalIOErrorInFunction(d)
-                << "wall " << e.keyword() << ": normal is zero" << exit(FatalIOError);
+                << "wall " << e.keyword() << ": normal is zero"
+                << exit(FatalIOError);
         }
         clumpDEM::wall wl;
         wl.name = e.keyword();
@@ -190,7 +201,8 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
         if (list.empty())
         {
             FatalIOErrorInFunction(d)
-                << "shape " << name.c_str() << " has no elements" << exit(FatalIOError);
+                << "shape " << name.c_str() << " has no elements"
+                << exit(FatalIOError);
         }
         std::vector<clumpDEM::element> elements;
         for (const FixedList<scalar, 4>& e : list)
@@ -200,7 +212,8 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
                 FatalIOErrorInFunction(d)
                     << "shape " << name.c_str() << ": element (" << e[0] << ' '
                     << e[1] << ' ' << e[2] << ' ' << e[3] << ") has z offset "
-                    << e[2] << " in a 2D case (must be 0)" << exit(FatalIOError);
+                    << e[2] << " in a 2D case (must be 0)"
+                    << exit(FatalIOError);
             }
             elements.push_back
             (
@@ -235,7 +248,8 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
             {
                 FatalIOErrorInFunction(d)
                     << "shape " << name.c_str() << ": nElements " << n
-                    << " must be >= 1 (a block with no elements)" << exit(FatalIOError);
+                    << " must be >= 1 (a block with no elements)"
+                    << exit(FatalIOError);
             }
         }
         return callDEM
@@ -253,7 +267,8 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
 
     FatalIOErrorInFunction(d)
         << "shape " << name.c_str() << ": unknown type " << type
-        << "; valid: plate square triangle cross elements" << exit(FatalIOError);
+        << "; valid: plate square triangle cross elements"
+        << exit(FatalIOError);
 
     return clumpDEM::shape(name, {}, nDim_, depth_);
 }
@@ -319,7 +334,8 @@ clumpDEM::quaternion Foam::blockBuilder::readOrientation
         if (nDim_ == 2 && (mag(q.x()) > SMALL || mag(q.y()) > SMALL))
         {
             FatalIOErrorInFunction(d)
-                << "2D case: the quaternion must rotate about z only" << exit(FatalIOError);
+                << "2D case: the quaternion must rotate about z only"
+                << exit(FatalIOError);
         }
         return q;
     }
@@ -334,7 +350,8 @@ clumpDEM::quaternion Foam::blockBuilder::readOrientation
     if (nDim_ == 2 && (mag(axis.x()) > SMALL || mag(axis.y()) > SMALL))
     {
         FatalIOErrorInFunction(d)
-            << "2D case: the rotation axis must be z, not " << axis << exit(FatalIOError);
+            << "2D case: the rotation axis must be z, not " << axis
+            << exit(FatalIOError);
     }
     return clumpDEM::quaternion
     (
@@ -482,7 +499,8 @@ void Foam::blockBuilder::addBlocks
         {
             FatalIOErrorInFunction(dict_)
                 << name.c_str() << " (shape " << blocks[bi].get<word>("shape")
-                << ", position " << str(it.x).c_str() << "): " << err.c_str() << exit(FatalIOError);
+                << ", position " << str(it.x).c_str() << "): " << err.c_str()
+                << exit(FatalIOError);
         }
         const int b = callDEM
         (
@@ -564,13 +582,15 @@ void Foam::blockBuilder::generate
         vector x;
         for (direction c = 0; c < 3; ++c)
         {
-            x[c] = boxMin[c] + rnd.sample01<scalar>()*(boxMax[c] - boxMin[c]);
+            x[c] =
+                boxMin[c] + rnd.sample01<scalar>()*(boxMax[c] - boxMin[c]);
         }
 
         clumpDEM::quaternion q = q0;
         if (randomAngle && nDim_ == 2)
         {
-            const scalar a = constant::mathematical::twoPi*rnd.sample01<scalar>();
+            const scalar a =
+                constant::mathematical::twoPi*rnd.sample01<scalar>();
             q = clumpDEM::quaternion
             (
                 Eigen::AngleAxisd(a, clumpDEM::vector::UnitZ())
@@ -580,8 +600,9 @@ void Foam::blockBuilder::generate
         {
             // Uniform random rotation (Shoemake 1992)
             const scalar u1 = rnd.sample01<scalar>();
-            const scalar u2 = constant::mathematical::twoPi*rnd.sample01<scalar>();
-            const scalar u3 = constant::mathematical::twoPi*rnd.sample01<scalar>();
+            const scalar twoPi = constant::mathematical::twoPi;
+            const scalar u2 = twoPi*rnd.sample01<scalar>();
+            const scalar u3 = twoPi*rnd.sample01<scalar>();
             q = clumpDEM::quaternion
             (
                 sqrt(u1)*cos(u3),

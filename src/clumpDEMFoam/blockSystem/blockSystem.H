@@ -36,8 +36,9 @@ Description
     - one row per block in postProcessing/blocks/<startTime>/blockState.dat:
         time block x y z angle vx vy vz wx wy wz Fcx Fcy Fcz Fex Fey Fez
       in 2D (angle about z in degrees, continuous: whole turns are counted),
-      and qw qx qy qz instead of angle in 3D.  fContact is the mean contact force of the last advance(), fExt the
-      external (fluid) force held over it.
+      and qw qx qy qz instead of angle in 3D.  fContact is the mean contact
+      force of the last advance(), fExt the external (fluid) force held over
+      it.
     writeOutput() writes the VTK and table rows at any time (e.g. the initial
     state); writeTable() the table rows only (once per time index).
 
