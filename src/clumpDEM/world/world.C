@@ -241,7 +241,10 @@ int clumpDEM::world::addBlock
     contacts_.clear();
     contactsOld_.clear();
     forcesValid_ = false;
-    updateExtremes();
+    // Stable-step extremes: this block only (advance() redoes them all)
+    rMax_ = maxRadius_;
+    mMax_ = std::max(mMax_, b.mass);
+    mEffMin_ = std::min(mEffMin_, effMass_.back());
     return bi;
 }
 

@@ -90,7 +90,8 @@ public:
         bool fixed = false;         // does not move (keep v, omega zero)
     };
 
-    //- One contact: element i with element j (j >= 0) or wall -1 - j
+    //- One contact of owner element i with element j (j >= 0) or wall -1 - j;
+    //  xi is the spring of i relative to j
     struct contact
     {
         int j;
@@ -124,12 +125,12 @@ private:
     bool forcesValid_ = false;
 
     // Extremes for the stable step (updated by addBlock/addMaterial/addWall)
-    double rMax_ = 0, mMax_ = 0, mEffMin_ = 0, EbbMax_ = 0, EwMax_ = 0;
+    double rMax_ = 0, mMax_ = 0, mEffMin_ = 1e300, EbbMax_ = 0, EwMax_ = 0;
     void updateExtremes();
 
-    // Contacts of each owner element i (the lower index of a pair; walls
-    // too): contacts_[cBegin_[i] .. cEnd_[i] - 1], kept for the next
-    // sub-step as the "old" set the histories are looked up in
+    // Contacts of each owner element i (of a pair: the one first in cell
+    // order; walls too): contacts_[cBegin_[i] .. cEnd_[i] - 1], kept for the
+    // next sub-step as the "old" set the histories are looked up in
     std::vector<int> cBegin_, cEnd_, cBeginOld_, cEndOld_;
     std::vector<contact> contacts_, contactsOld_;
 
@@ -168,7 +169,7 @@ private:
         contact& c, double h
     );
     contactCoeffs coeffsFor(int i, int j) const;
-    const contact* findOld(int i, int j) const;
+    contact carried(int i, int j) const;
     void subStep(double h);
     void kick(int b, double hh);
     void drift(int b, double h);

@@ -24,14 +24,31 @@ clumpDEM::contactCoeffs clumpDEM::world::coeffsFor(int i, int j) const
 }
 
 
-const clumpDEM::world::contact* clumpDEM::world::findOld(int i, int j) const
+clumpDEM::world::contact clumpDEM::world::carried(int i, int j) const
 {
-    if (i >= int(cBeginOld_.size())) return nullptr;
-    for (int k = cBeginOld_[i]; k < cEndOld_[i]; ++k)
+    // The pair's history of the last sub-step, stored under i or (when the
+    // cell order made j the owner) under j with the spring seen from j
+    if (i < int(cBeginOld_.size()))
     {
-        if (contactsOld_[k].j == j) return &contactsOld_[k];
+        for (int k = cBeginOld_[i]; k < cEndOld_[i]; ++k)
+        {
+            if (contactsOld_[k].j == j) return contactsOld_[k];
+        }
+        if (j >= 0)
+        {
+            for (int k = cBeginOld_[j]; k < cEndOld_[j]; ++k)
+            {
+                if (contactsOld_[k].j == i)
+                {
+                    contact c = contactsOld_[k];
+                    c.j = j;
+                    c.xi = -c.xi;
+                    return c;
+                }
+            }
+        }
     }
-    return nullptr;
+    return contact{j, vector::Zero(), 0, coeffsFor(i, j)};
 }
 
 
@@ -150,12 +167,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
                 const double d = (pi - wl.point).dot(wl.normal);
                 const double delta = ri - d;
                 if (delta <= 0) continue;
-                const int j = -1 - w;
-                const contact* old = findOld(i, j);
-                contacts_.push_back
-                (
-                    old ? *old : contact{j, vector::Zero(), 0, coeffsFor(i, j)}
-                );
+                contacts_.push_back(carried(i, -1 - w));
                 contact& c = contacts_.back();
                 c.delta = delta;
                 const vector n = -wl.normal;
@@ -165,7 +177,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
         }
 
         // Other blocks' elements in this and the neighbouring cells; each
-        // pair once, owned by its lower element index
+        // pair once, owned by the element first in cell order (s > a)
         int ci, cj, ck;
         cells_.ijk(cells_.cellOf(i), ci, cj, ck);
         const int k0 = std::max(ck - nz, 0), k1 = std::min(ck + nz, nzc - 1);
@@ -174,12 +186,10 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
         for (int kk = k0; kk <= k1; ++kk)
         for (int jj = j0; jj <= j1; ++jj)
         {
-            const int s0 = cells_.start(cells_.index(i0, jj, kk));
+            const int s0 = std::max(cells_.start(cells_.index(i0, jj, kk)), a + 1);
             const int s1 = cells_.start(cells_.index(i1, jj, kk) + 1);
             for (int s = s0; s < s1; ++s)
             {
-                const int j = items[s];
-                if (j <= i) continue;
                 const int sb = sBlock_[s];
                 if (sb == bi || (fixedI && sb < 0) || sb == -1 - bi) continue;
                 const vector d = sPos_[s] - pi;
@@ -189,11 +199,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
                 const int bj = sb < 0 ? -1 - sb : sb;
 
                 const double dist = std::sqrt(d2);
-                const contact* old = findOld(i, j);
-                contacts_.push_back
-                (
-                    old ? *old : contact{j, vector::Zero(), 0, coeffsFor(i, j)}
-                );
+                contacts_.push_back(carried(i, items[s]));
                 contact& c = contacts_.back();
                 c.delta = rs - dist;
                 const vector n = dist > 0 ? vector(d/dist) : vector::UnitX();
