@@ -308,6 +308,19 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
         ),
         mesh,
         dimensionedScalar(dimForce/dimVolume, Zero)
+    ),
+    Urigid_
+    (
+        IOobject
+        (
+            "Urigid",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimVelocity, Zero)
     )
 {
     const label nB = blocks_.world().nBlocks();
@@ -515,11 +528,12 @@ void Foam::blockCoupling::updateContactForce()
 void Foam::blockCoupling::setFlowForces
 (
     const volVectorField& U,
-    const volVectorField& U0,
     const uniformDimensionedVectorField& g
 )
 {
+    const volVectorField& U0 = Urigid_;
     clumpDEM::world& w = blocks_.world();
+    const clumpDEM::world& cw = w;
     const label nB = w.nBlocks();
     const scalarField& V = mesh_.V();
     const scalar dt = mesh_.time().deltaTValue();
@@ -534,7 +548,7 @@ void Foam::blockCoupling::setFlowForces
 
     for (label b = 0; b < nB; ++b)
     {
-        const point xb = foamVector(w.blockAt(b).x);
+        const point xb = foamVector(cw.blockAt(b).x);
         const scalar rhob = density(b);
         const labelList& cells = cells_[b];
 
@@ -562,7 +576,7 @@ void Foam::blockCoupling::setFlowForces
 
     for (label b = 0; b < nB; ++b)
     {
-        clumpDEM::world::block& B = w.blockAt(b);
+        const clumpDEM::world::block& B = cw.blockAt(b);
 
         vector F(Zero);
         vector T(Zero);
@@ -591,8 +605,9 @@ void Foam::blockCoupling::setFlowForces
                 T -= Tc;
             }
 
-            // Hydrodynamic force and torque (without gravity), reported
-            Fflow_[b] = F + B.mass*inPlane(gv);
+            // Hydrodynamic force and torque (pressure and viscous, without
+            // gravity and the contacts), reported
+            Fflow_[b] = F;
             Tflow_[b] = T;
         }
         else
@@ -606,7 +621,7 @@ void Foam::blockCoupling::setFlowForces
 }
 
 
-void Foam::blockCoupling::correctVelocity(volVectorField& U) const
+void Foam::blockCoupling::correctVelocity(volVectorField& U)
 {
     const clumpDEM::world& w = blocks_.world();
     const label nB = w.nBlocks();
@@ -614,8 +629,9 @@ void Foam::blockCoupling::correctVelocity(volVectorField& U) const
     vectorField& Ui = U.primitiveFieldRef();
 
     // Sum of phi_b u_b and of phi_b per cell (blocks may share cells)
-    Map<scalar> phiSum;
-    Map<vector> uSum;
+    scalarField phiSum(mesh_.nCells(), Zero);
+    vectorField uSum(mesh_.nCells(), Zero);
+    DynamicList<label> touched;
 
     for (label b = 0; b < nB; ++b)
     {
@@ -625,20 +641,25 @@ void Foam::blockCoupling::correctVelocity(volVectorField& U) const
             const label c = cells[i];
             const vector ub =
                 inPlane(foamVector(w.velocityAt(b, demVector(centroids_[b][i]))));
-            phiSum(c) += phi_[b][i];
-            uSum(c) += phi_[b][i]*ub;
+            if (phiSum[c] == 0)
+            {
+                touched.append(c);
+            }
+            phiSum[c] += phi_[b][i];
+            uSum[c] += phi_[b][i]*ub;
         }
     }
 
-    forAllConstIters(phiSum, iter)
+    for (const label c : touched)
     {
-        const label c = iter.key();
-        const scalar s = iter.val();
+        const scalar s = phiSum[c];
         const scalar a = min(s, scalar(1));
         Ui[c] = (a/s)*uSum[c] + (1 - a)*Ui[c];
     }
 
     U.correctBoundaryConditions();
+
+    Urigid_ = U;
 }
 
 

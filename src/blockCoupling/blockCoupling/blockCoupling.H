@@ -30,7 +30,9 @@ Description
         F_ext = m_b P_b/M_b - Fc_b         (m_b: the DEM's geometric mass)
         T_ext = I_b (I_d^-1 L_b) - Tc_b    (I_b: the DEM's inertia, world)
     \endverbatim
-    U0 is the field after the previous step's rigid correction. The DEM
+    U0 is the field after the previous step's rigid correction (Urigid,
+    before the solver's flux re-projection, so that the pressure impulse of
+    the re-projection on the solid counts in the next force). The DEM
     adds m_b g, which cancels the -m_b g in F_ext exactly, so the block's
     velocity changes by the mass-weighted mean change of the mixture
     velocity over its cells (and its angular velocity by the discrete
@@ -179,6 +181,9 @@ class blockCoupling
         //- Normal component of the contact body force on the faces
         surfaceScalarField fContactf_;
 
+        //- Velocity after the last rigid correction, before re-projection
+        volVectorField Urigid_;
+
         //- Time series (master)
         autoPtr<OFstream> outPtr_;
 
@@ -307,16 +312,22 @@ public:
             void updateContactForce();
 
             //- Hydrodynamic forces from the flow step, set as the blocks'
-            //  external forces (step 2). U0: field before the flow step
+            //  external forces (step 2), with Du/Dt = (U - Urigid)/dt
             void setFlowForces
             (
                 const volVectorField& U,
-                const volVectorField& U0,
                 const uniformDimensionedVectorField& g
             );
 
-            //- Rigid-body velocity in covered cells (step 5)
-            void correctVelocity(volVectorField& U) const;
+            //- Rigid-body velocity in covered cells (step 5); keeps the
+            //  result as Urigid, the U0 of the next force evaluation
+            void correctVelocity(volVectorField& U);
+
+            //- The last rigid-corrected velocity
+            const volVectorField& Urigid() const
+            {
+                return Urigid_;
+            }
 
             //- Largest time step the block motion allows
             scalar maxDeltaT() const;

@@ -1,0 +1,35 @@
+// Mixture momentum, conservative variable-density form (interFoam style):
+// ddt(rho, U) + div(rhoPhi, U) - div(muEff dev2(grad U^T)) - lapl(muEff, U)
+//   = -grad p_rgh - (g.h) grad rho + fContact          (all face based)
+
+fvVectorMatrix UEqn
+(
+    fvm::ddt(rho, U) + fvm::div(rhoPhi, U)
+  - fvm::laplacian(muEff, U)
+  - fvc::div(muEff*dev2(T(fvc::grad(U))))
+ ==
+    fvOptions(rho, U)
+);
+
+UEqn.relax();
+
+fvOptions.constrain(UEqn);
+
+if (piso.momentumPredictor())
+{
+    solve
+    (
+        UEqn
+     ==
+        fvc::reconstruct
+        (
+            (
+                coupling.contactForce()
+              - ghf*fvc::snGrad(rho)
+              - fvc::snGrad(p_rgh)
+            )*mesh.magSf()
+        )
+    );
+
+    fvOptions.correct(U);
+}
