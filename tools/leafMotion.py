@@ -22,7 +22,7 @@ line each:
 "Free fall" is from the start to the first instant with a contact force
 (the block touches the bed) or the end of the record. A reversal counts when
 the signal, having been beyond +threshold, goes beyond -threshold (or the
-reverse): the threshold is 2 degrees for the tilt and 0.02 U for vx, so that
+reverse): the threshold is 2 degrees for the tilt and 0.005 U for vx, so that
 noise about zero is not counted.
 """
 import argparse
@@ -131,7 +131,7 @@ def main(argv=None):
 
     t = free[:, col['Time']]
     nTilt, iTilt = reversals(free[:, col['angle']], 2.0)
-    nLat, _ = reversals(free[:, col['vx']], 0.02*U)
+    nLat, _ = reversals(free[:, col["vx"]], 0.005*U)
     if len(iTilt) >= 2:
         period = 2*np.mean(np.diff(t[iTilt]))/T
     else:
