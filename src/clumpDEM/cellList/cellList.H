@@ -6,8 +6,9 @@ Description
     points into cubic cells of side >= the largest contact distance, over the
     bounding box of the points (cell count capped near 2 N by enlarging the
     cells when the points are spread out).  A point's contacts can only be
-    with points of its own and the 3^nDim - 1 neighbouring cells.  Rebuilt
-    every sub-step; the arrays are reused (no heap allocation once warm).
+    with points of its own and the 3^nDim - 1 neighbouring cells.  Used to
+    build the world's neighbour list; the arrays are reused (no heap
+    allocation once warm).
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMCellList_H

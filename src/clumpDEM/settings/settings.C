@@ -30,6 +30,10 @@ void clumpDEM::settings::validate() const
     {
         bad("overlapTolerance", overlapTolerance, "in [0, 1)");
     }
+    if (!(neighbourSkin > 0 && neighbourSkin <= 2))
+    {
+        bad("neighbourSkin", neighbourSkin, "in (0, 2]");
+    }
     if (nDim == 2 && gravity.z() != 0)
     {
         bad("gravity (z component)", gravity.z(), "0 in 2D");

@@ -15,6 +15,7 @@ Description
     | stepFraction       | sub-step = fraction of the shortest contact time | 0.02 |
     | fixedStep          | > 0: user's sub-step (warned if above the stable step) | 0 |
     | overlapTolerance   | allowed initial overlap / smaller radius (check()) | 0.01 |
+    | neighbourSkin      | neighbour-list skin / largest radius       | 0.2     |
 
     youngsModulusScale: E is replaced by youngsModulusScale*E in E* and G*
     (Poisson ratio kept).  Contact times grow as scale^(-2/5) (Hertz) and the
@@ -41,6 +42,7 @@ struct settings
     double stepFraction = 0.02;
     double fixedStep = 0;
     double overlapTolerance = 0.01;
+    double neighbourSkin = 0.2;
 
     //- Throw inputError naming the entry if a value is out of range
     void validate() const;

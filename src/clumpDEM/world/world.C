@@ -234,12 +234,11 @@ int clumpDEM::world::addBlock
     tSum_.push_back(vector::Zero());
     lastX_.push_back(b.x);
     lastQ_.push_back(b.q);
-    cBegin_.assign(nElements(), 0);
-    cEnd_.assign(nElements(), 0);
-    cBeginOld_.clear();
-    cEndOld_.clear();
-    contacts_.clear();
-    contactsOld_.clear();
+    // Keep the histories of the existing contacts over the next rebuild
+    if (!gathered_) gatherActive();
+    gathered_ = true;
+    nbr_.clear();
+    rebuild_ = true;
     forcesValid_ = false;
     // Stable-step extremes: this block only (advance() redoes them all)
     rMax_ = maxRadius_;
@@ -483,6 +482,9 @@ void clumpDEM::world::advance(double dt)
         fSum_[b].setZero();
         tSum_[b].setZero();
     }
+    // A fresh neighbour list at every advance(): the state at this point
+    // decides everything that follows (restarts continue bit-identically)
+    rebuild_ = true;
     if (!forcesValid_)
     {
         computeForces(0);
@@ -599,6 +601,6 @@ double clumpDEM::world::potentialEnergy() const
 double clumpDEM::world::elasticEnergy() const
 {
     double E = 0;
-    for (const contact& c : contacts_) E += model_->energy(c.c, c.delta, c.xi);
+    for (const contact& c : contacts()) E += model_->energy(c.c, c.delta, c.xi);
     return E;
 }

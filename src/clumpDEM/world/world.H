@@ -37,10 +37,15 @@ Description
     blocks).  settings.fixedStep above it gives a warning (once).
 
     Contacts: element-element of different blocks (not two fixed blocks),
-    element-wall; found with a cell list (O(N)).  Tangential spring per
-    contact, keyed by (element, element) or (element, wall), carried while
-    the contact lasts, dropped when it ends, rotated into the current tangent
-    plane each sub-step.
+    element-wall.  Neighbour list (Verlet list) of the pairs closer than the
+    sum of the radii + skin (settings.neighbourSkin x largest radius), built
+    O(N) with a cell list and rebuilt when an element has moved more than
+    half the skin, and at the start of every advance() (so that the state
+    alone decides what follows: restarts continue bit-identically).  Each
+    list entry carries its contact: the tangential spring per contact, keyed
+    by (element, element) or (element, wall), lives while the contact lasts,
+    is dropped when it ends, is rotated into the current tangent plane each
+    sub-step, and is handed over by key when the list is rebuilt.
 
 Usage
     clumpDEM::settings s;  s.nDim = 2;  s.depth = 0.1;
@@ -128,16 +133,33 @@ private:
     double rMax_ = 0, mMax_ = 0, mEffMin_ = 1e300, EbbMax_ = 0, EwMax_ = 0;
     void updateExtremes();
 
-    // Contacts of each owner element i (of a pair: the one first in cell
-    // order; walls too): contacts_[cBegin_[i] .. cEnd_[i] - 1], kept for the
-    // next sub-step as the "old" set the histories are looked up in
-    std::vector<int> cBegin_, cEnd_, cBeginOld_, cEndOld_;
-    std::vector<contact> contacts_, contactsOld_;
+    //- Neighbour-list entry: a pair (or element-wall) within the skin at
+    //  the last build; carries the contact (history) while it lasts
+    struct neighbour
+    {
+        int i, j, bi, bj;           // j < 0: wall -1 - j; bj = -1 for walls
+        double ri, rs;              // radius of i, sum of the radii
+        bool active;                // in contact at the last evaluation
+        contact c;
+    };
+    std::vector<neighbour> nbr_;
+    std::vector<vector> elPosBuild_;
+    bool rebuild_ = true;
+    int nActive_ = 0;
 
-    // Element data in cell order (streamed by the neighbour loop)
+    // Active contacts by owner element, the source of the histories when
+    // the list is rebuilt: contactsOld_[cBeginOld_[i] .. cEndOld_[i] - 1]
+    std::vector<int> cBeginOld_, cEndOld_;
+    std::vector<contact> contactsOld_;
+    bool gathered_ = false;         // contactsOld_ holds the histories
+
+    // Element data in cell order (streamed by the neighbour search)
     std::vector<vector> sPos_;
     std::vector<double> sRad_;
     std::vector<int> sBlock_;
+
+    void gatherActive();
+    void buildNeighbours();
 
     cellList cells_;
     double maxRadius_ = 0;
@@ -169,7 +191,7 @@ private:
         contact& c, double h
     );
     contactCoeffs coeffsFor(int i, int j) const;
-    contact carried(int i, int j) const;
+    bool carried(int i, int j, contact& c) const;
     void subStep(double h);
     void kick(int b, double hh);
     void drift(int b, double h);
@@ -235,8 +257,8 @@ public:
     }
 
     // Diagnostics
-    int nContacts() const { return int(contacts_.size()); }
-    const std::vector<contact>& contacts() const { return contacts_; }
+    int nContacts() const { return nActive_; }
+    std::vector<contact> contacts() const;   // active contacts (copies)
     long long contactEvaluations() const { return nContactEvaluations_; }
     double kineticEnergy() const;
     double elasticEnergy() const;     // springs of the current contacts

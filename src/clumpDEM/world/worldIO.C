@@ -1,4 +1,5 @@
 #include "world.H"
+#include <algorithm>
 #include <cstdlib>
 #include <istream>
 #include <ostream>
@@ -93,16 +94,36 @@ void clumpDEM::world::write(std::ostream& os) const
         put(os, torque_[b]);
         os << '\n';
     }
-    os << "contacts " << contacts_.size() << '\n';
-    for (int i = 0; i < int(cBegin_.size()); ++i)
+    // Active contacts (owner element, other, spring, overlap), by owner
+    std::vector<std::pair<int, const contact*>> act;
+    if (gathered_)
     {
-        for (int c = cBegin_[i]; c < cEnd_[i]; ++c)
+        for (int i = 0; i < int(cBeginOld_.size()); ++i)
         {
-            const contact& k = contacts_[c];
-            os << i << ' ' << k.j;
-            put(os, k.xi);
-            os << ' ' << k.delta << '\n';
+            for (int k = cBeginOld_[i]; k < cEndOld_[i]; ++k)
+            {
+                act.push_back({i, &contactsOld_[k]});
+            }
         }
+    }
+    else
+    {
+        for (const neighbour& e : nbr_)
+        {
+            if (e.active) act.push_back({e.i, &e.c});
+        }
+    }
+    std::stable_sort
+    (
+        act.begin(), act.end(),
+        [](const auto& a, const auto& b) { return a.first < b.first; }
+    );
+    os << "contacts " << act.size() << '\n';
+    for (const auto& e : act)
+    {
+        os << e.first << ' ' << e.second->j;
+        put(os, e.second->xi);
+        os << ' ' << e.second->delta << '\n';
     }
     os << "end\n";
     os.flags(flags);
@@ -209,12 +230,15 @@ void clumpDEM::world::read(std::istream& is)
     blocks_ = blocks;
     force_ = force;
     torque_ = torque;
-    contacts_ = contacts;
-    cBegin_ = cBegin;
-    cEnd_ = cEnd;
-    contactsOld_.clear();
-    cBeginOld_.clear();
-    cEndOld_.clear();
+    // The histories are taken over when the neighbour list is rebuilt (at
+    // the start of the next advance, as in an uninterrupted run)
+    contactsOld_ = contacts;
+    cBeginOld_ = cBegin;
+    cEndOld_ = cEnd;
+    nbr_.clear();
+    nActive_ = int(contacts.size());
+    rebuild_ = true;
+    gathered_ = true;
     time_ = t;
     lastSubSteps_ = ls;
     forcesValid_ = fv;

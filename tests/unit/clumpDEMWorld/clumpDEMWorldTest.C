@@ -261,36 +261,59 @@ TEST(clumpDEMWorld, restartIsBitIdentical)
 }
 
 
-TEST(clumpDEMWorld, cellListFindsAllContacts)
+namespace
 {
-    // Dense random 2D and 3D piles: number of contacts = brute force count
-    for (int nDim : {2, 3})
+    //- Contacts counted over all element pairs (no neighbour search)
+    int bruteForceContacts(const world& w)
     {
-        auto w = boxOfBlocks(nDim, "linearSpringDashpot", 0.3, 0.3, 9.81, 4, 3);
-        for (int s = 0; s < 200; ++s) w->advance(2e-3);
-        int brute = 0;
-        for (int a = 0; a < w->nBlocks(); ++a)
+        int n = 0;
+        for (int a = 0; a < w.nBlocks(); ++a)
         {
-            const auto& ea = w->shapeOf(a).elements();
+            const auto& ea = w.shapeOf(a).elements();
             for (int i = 0; i < int(ea.size()); ++i)
             {
-                const vector pa = w->elementCentre(a, i);
-                for (const wall& wl : w->walls())
+                const vector pa = w.elementCentre(a, i);
+                for (const wall& wl : w.walls())
                 {
-                    if ((pa - wl.point).dot(wl.normal) < ea[i].radius) ++brute;
+                    if ((pa - wl.point).dot(wl.normal) < ea[i].radius) ++n;
                 }
-                for (int b = a + 1; b < w->nBlocks(); ++b)
+                for (int b = a + 1; b < w.nBlocks(); ++b)
                 {
-                    const auto& eb = w->shapeOf(b).elements();
+                    const auto& eb = w.shapeOf(b).elements();
                     for (int j = 0; j < int(eb.size()); ++j)
                     {
-                        if ((pa - w->elementCentre(b, j)).norm() < ea[i].radius + eb[j].radius) ++brute;
+                        if ((pa - w.elementCentre(b, j)).norm() < ea[i].radius + eb[j].radius) ++n;
                     }
                 }
             }
         }
-        EXPECT_GT(brute, 10);
-        EXPECT_EQ(w->nContacts(), brute) << nDim << "D";
+        return n;
+    }
+}
+
+
+TEST(clumpDEMWorld, cellListFindsAllContacts)
+{
+    // Dense random 2D and 3D piles: number of contacts = brute force count,
+    // after settling and during a shake that moves the blocks by many
+    // neighbour-list skins within each advance()
+    for (int nDim : {2, 3})
+    {
+        auto w = boxOfBlocks(nDim, "linearSpringDashpot", 0.3, 0.3, 9.81, 4, 3);
+        for (int s = 0; s < 200; ++s) w->advance(2e-3);
+        const int settled = bruteForceContacts(*w);
+        EXPECT_GT(settled, 10);
+        EXPECT_EQ(w->nContacts(), settled) << nDim << "D settled";
+        for (int b = 0; b < w->nBlocks(); ++b)
+        {
+            w->blockAt(b).v += vector(3*std::sin(b), -2 + std::cos(3*b), nDim == 3 ? 3*std::cos(b) : 0);
+        }
+        for (int s = 0; s < 6; ++s)
+        {
+            w->advance(2e-3);
+            EXPECT_GT(w->lastSubSteps(), 10);
+            EXPECT_EQ(w->nContacts(), bruteForceContacts(*w)) << nDim << "D shake " << s;
+        }
     }
 }
 
