@@ -532,7 +532,33 @@ void Foam::blockBuilder::generate
     }
     const dictionary& d = *gp;
 
-    const label shapeI = lookupIndex(d, "shape", shapes_);
+    // One shape, or a list of shapes of which each block takes one at random
+    labelList shapeIs;
+    if (d.found("shapes"))
+    {
+        const wordList names(d.get<wordList>("shapes"));
+        if (names.empty())
+        {
+            FatalIOErrorInFunction(d)
+                << "generate: the shapes list is empty" << exit(FatalIOError);
+        }
+        shapeIs.setSize(names.size());
+        forAll(names, i)
+        {
+            const auto iter = shapes_.cfind(names[i]);
+            if (!iter.found())
+            {
+                FatalIOErrorInFunction(d)
+                    << "generate: unknown shape " << names[i] << " in shapes;"
+                    << " known: " << shapes_.sortedToc() << exit(FatalIOError);
+            }
+            shapeIs[i] = *iter;
+        }
+    }
+    else
+    {
+        shapeIs = labelList(1, lookupIndex(d, "shape", shapes_));
+    }
     const label materialI = lookupIndex(d, "material", materials_);
     const label number = d.get<label>("number");
     vector boxMin = d.get<vector>("boxMin");
@@ -571,7 +597,6 @@ void Foam::blockBuilder::generate
         }
     }
 
-    const clumpDEM::shape& s = shapeList_[shapeI];
     Random rnd(seed);
     label placed = 0;
     label attempt = 0;
@@ -579,6 +604,11 @@ void Foam::blockBuilder::generate
     while (placed < number && attempt < maxAttempts)
     {
         ++attempt;
+        const label shapeI =
+            shapeIs.size() == 1
+          ? shapeIs[0]
+          : shapeIs[min(label(rnd.sample01<scalar>()*shapeIs.size()), shapeIs.size() - 1)];
+        const clumpDEM::shape& s = shapeList_[shapeI];
         vector x;
         for (direction c = 0; c < 3; ++c)
         {

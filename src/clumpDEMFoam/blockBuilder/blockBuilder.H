@@ -96,7 +96,8 @@ Usage
 
     generate                        // optional
     {
-        shape       plate4;
+        shape       plate4;         // or: shapes (plate4 sq tri); each
+                                    // block takes one of them at random
         material    concrete;
         number      50;
         boxMin      (-0.1 0.05 0);
