@@ -162,6 +162,7 @@ TEST(clumpDEMWorld, energyConservedUndampedFrictionless)
                 worst = std::max(worst, std::abs(E - E0)/E0);
             }
             EXPECT_GT(w->contactEvaluations(), 1000);
+            std::cout << law << " " << nDim << "D: max relative energy change " << worst << "\n";
             EXPECT_LT(worst, 2e-4) << law << ' ' << nDim << "D";
         }
     }
