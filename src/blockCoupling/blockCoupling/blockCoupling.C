@@ -688,6 +688,13 @@ void Foam::blockCoupling::checkDivergence(const volVectorField& U) const
 {
     const scalar Umax = gMax(mag(U.primitiveField())());
 
+    Info<< "Mixture: max |U| = " << Umax << ", max |U| in the liquid = "
+        << gMax
+           (
+               (mag(U.primitiveField())*pos0(-alpha_.primitiveField()))()
+           )
+        << endl;
+
     if (!std::isfinite(Umax) || Umax > maxVelocity_)
     {
         FatalErrorInFunction
