@@ -99,6 +99,22 @@ void clumpDEM::world::addWall(const wall& w)
 }
 
 
+double clumpDEM::world::damping
+(
+    const materialPair& p, const std::string& where
+) const
+{
+    try
+    {
+        return model_->dampingFor(p.restitution);
+    }
+    catch (const inputError& e)
+    {
+        throw inputError(where + " (" + model_->type() + "): " + e.what());
+    }
+}
+
+
 void clumpDEM::world::updatePairs()
 {
     const int nm = nMaterials(), nw = int(walls_.size());
@@ -109,7 +125,7 @@ void clumpDEM::world::updatePairs()
         for (int b = 0; b < nm; ++b)
         {
             materialPair p = materialPair::combine(materials_[a], materials_[b], sc);
-            p.damping = model_->dampingFor(p.restitution);
+            p.damping = damping(p, "materials " + materials_[a].name + " and " + materials_[b].name);
             pairs_[a*nm + b] = p;
         }
     }
@@ -123,7 +139,7 @@ void clumpDEM::world::updatePairs()
                 wm < 0
               ? materialPair::rigidWall(materials_[a], sc)
               : materialPair::combine(materials_[a], materials_[wm], sc);
-            p.damping = model_->dampingFor(p.restitution);
+            p.damping = damping(p, "material " + materials_[a].name + " on wall " + walls_[w].name);
             wallPairs_[a*nw + w] = p;
         }
     }
@@ -260,9 +276,19 @@ void clumpDEM::world::updateExtremes()
         mEffMin_ = std::min(mEffMin_, effMass_[b]);
     }
     EbbMax_ = 0;
-    for (const materialPair& p : pairs_) EbbMax_ = std::max(EbbMax_, p.Estar);
+    zetaBbMax_ = 0;
+    for (const materialPair& p : pairs_)
+    {
+        EbbMax_ = std::max(EbbMax_, p.Estar);
+        zetaBbMax_ = std::max(zetaBbMax_, model_->dampingRatio(p.damping));
+    }
     EwMax_ = 0;
-    for (const materialPair& p : wallPairs_) EwMax_ = std::max(EwMax_, p.Estar);
+    zetaWMax_ = 0;
+    for (const materialPair& p : wallPairs_)
+    {
+        EwMax_ = std::max(EwMax_, p.Estar);
+        zetaWMax_ = std::max(zetaWMax_, model_->dampingRatio(p.damping));
+    }
 }
 
 
@@ -391,22 +417,31 @@ double clumpDEM::world::stableStep() const
     const double v = std::max(settings_.referenceVelocity, 2*vMax);
 
     // Stiffest spring (largest R*, m* in the Hertz matching, E*) against the
-    // smallest effective mass
-    double tMin = std::numeric_limits<double>::infinity();
+    // smallest effective mass: omega0 = sqrt(k/m_eff).  The step is
+    // stepFraction of the contact time pi/omega0, and at most half the
+    // velocity Verlet limit of the damped spring, 2 (sqrt(1 + z^2) - z)/omega0,
+    // z the damping ratio at m_eff (the dashpot is sized with the block
+    // masses: z = zeta sqrt(m*/m_eff))
+    const double zr = std::sqrt(mMax_/mEffMin_);
+    double hMin = std::numeric_limits<double>::infinity();
+    auto limit = [&](double k, double mEff, double zeta)
+    {
+        const double w0 = std::sqrt(k/mEff), z = zeta*zr;
+        hMin = std::min(hMin, settings_.stepFraction*pi/w0);
+        hMin = std::min(hMin, (std::sqrt(1 + z*z) - z)/w0);
+    };
     materialPair mp{};
     if (nBlocks() > 1 && EbbMax_ > 0)
     {
         mp.Estar = EbbMax_;
-        const double k = model_->maxStiffness(mp, 0.5*rMax_, 0.5*mMax_, v);
-        tMin = std::min(tMin, pi*std::sqrt(0.5*mEffMin_/k));
+        limit(model_->maxStiffness(mp, 0.5*rMax_, 0.5*mMax_, v), 0.5*mEffMin_, zetaBbMax_);
     }
     if (!walls_.empty() && EwMax_ > 0)
     {
         mp.Estar = EwMax_;
-        const double k = model_->maxStiffness(mp, rMax_, mMax_, v);
-        tMin = std::min(tMin, pi*std::sqrt(mEffMin_/k));
+        limit(model_->maxStiffness(mp, rMax_, mMax_, v), mEffMin_, zetaWMax_);
     }
-    return settings_.stepFraction*tMin;
+    return hMin;
 }
 
 

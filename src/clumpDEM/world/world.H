@@ -28,7 +28,9 @@ Description
     contact force/torque over them (impulse/dt: the velocity change they
     gave is dt fContact/m exactly).
 
-    Stable step: stepFraction * pi sqrt(m_eff/k_max) where k_max is the
+    Stable step: the smaller of stepFraction * pi sqrt(m_eff/k_max) and half
+    the velocity Verlet limit of the damped spring, 2 (sqrt(1 + z^2) - z)
+    sqrt(m_eff/k_max) (z: largest damping ratio, at m_eff), where k_max is the
     stiffest normal stiffness the law gives for the smallest element radius,
     the stiffest material pair and impact speed max(referenceVelocity,
     2 max block speed + omega r), and m_eff is the smallest effective mass at
@@ -131,6 +133,7 @@ private:
 
     // Extremes for the stable step (updated by addBlock/addMaterial/addWall)
     double rMax_ = 0, mMax_ = 0, mEffMin_ = 1e300, EbbMax_ = 0, EwMax_ = 0;
+    double zetaBbMax_ = 0, zetaWMax_ = 0;
     void updateExtremes();
 
     //- Neighbour-list entry: a pair (or element-wall) within the skin at
@@ -173,6 +176,7 @@ private:
 
     void checkIndex(int b) const;
     void updatePairs();
+    double damping(const materialPair& p, const std::string& where) const;
     void updateElements();
     double rStar(double r1, double r2) const { return r1*r2/(r1 + r2); }
     double massStar(int bi, int bj) const;

@@ -59,7 +59,7 @@ TEST(clumpDEMContacts, noTensionRestitutionRelation)
 TEST(clumpDEMContacts, linearRestitutionEqualsInput)
 {
     // Sphere on a rigid plane: rebound/impact speed = input e (real, no tension)
-    for (double e : {0.05, 0.2, 0.5, 0.9})
+    for (double e : {0.01, 0.05, 0.2, 0.5, 0.9})
     {
         const double R = 0.01, v = 1;
         auto w = singleElementWorld("linearSpringDashpot", 3, makeMaterial(2500, 1e9, 0.25, 0, e), R, 0, true, v);
@@ -71,6 +71,31 @@ TEST(clumpDEMContacts, linearRestitutionEqualsInput)
         const impact r = runImpact(*w2, b, h, 1000000);
         EXPECT_NEAR(r.v.y()/v, e, 1e-4) << "e = " << e;
         (void)s;
+    }
+}
+
+
+TEST(clumpDEMContacts, overdampedContactStaysStable)
+{
+    // e = 1e-4: zeta ~ 50, the velocity Verlet limit 2 (sqrt(1 + z^2) - z)
+    // / omega0 ~ 0.02/omega0 is below stepFraction pi/omega0 = 0.063/omega0;
+    // the automatic step must follow it (else the dashpot explodes).
+    // (hertzMindlin reaches e >= 3.3e-4: 5e-4, z ~ 20)
+    for (const std::string law : {"linearSpringDashpot", "hertzMindlin"})
+    {
+        const double R = 0.01, v = 1, e = law == "hertzMindlin" ? 5e-4 : 1e-4;
+        auto w = singleElementWorld(law, 3, makeMaterial(2500, 1e9, 0.25, 0, e), R, 0, true, v);
+        w->addBlock(0, 0, vector(0, R + 1e-9, 0), identity(), vector(0, -v, 0), vector::Zero());
+        double vMax = 0;
+        for (int i = 0; i < 200; ++i)
+        {
+            w->advance(1e-6);
+            vMax = std::max(vMax, w->blockAt(0).v.norm());
+        }
+        EXPECT_LE(vMax, v*(1 + 1e-12)) << law;
+        // Rebounds (force zero, overlap left) at a speed of order e v
+        EXPECT_GT(w->blockAt(0).v.y(), 0) << law;
+        EXPECT_LT(w->blockAt(0).v.y(), 0.01*v) << law;
     }
 }
 

@@ -103,6 +103,9 @@ public:
     //- Real restitution of the no-tension contact with that damping
     virtual double restitutionFor(double damping) const = 0;
 
+    //- Damping ratio c/(2 sqrt(m* S)) of that damping (for the stable step)
+    virtual double dampingRatio(double damping) const = 0;
+
     //- Coefficients of a contact with effective radius and mass
     virtual contactCoeffs coeffs
     (

@@ -14,7 +14,8 @@ Description
     the normal contact is X'' = -X^(3/2) - sqrt(3/2) gamma X^(1/4) X',
     whose no-tension restitution e(gamma) is integrated numerically (RK4)
     and inverted by bisection for the input (real) restitution, once per
-    distinct e.
+    distinct e.  gamma is limited to 50 (e >= 3.3e-4; lower targets throw
+    inputError naming the materials).
 
     2D discs: the sphere formulas with the element radius and the masses of
     the slab of thickness depth (as linearSpringDashpot; no 2D Hertz law of
@@ -46,6 +47,11 @@ public:
     double restitutionFor(double gamma) const override
     {
         return restitution(gamma);
+    }
+
+    double dampingRatio(double gamma) const override
+    {
+        return 0.5*gamma;
     }
 
     contactCoeffs coeffs

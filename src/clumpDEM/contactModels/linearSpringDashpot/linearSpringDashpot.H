@@ -65,6 +65,11 @@ public:
     //- The Hertz-matched spring constant
     double stiffness(double Estar, double Rstar, double mstar) const;
 
+    double dampingRatio(double zeta) const override
+    {
+        return zeta;
+    }
+
     contactCoeffs coeffs
     (
         const materialPair& mp, double Rstar, double mstar
