@@ -12,8 +12,11 @@ stepTimes(log, warm=3)
                      (differences of its "totals:" of the CPU time lines;
                      None for other solvers)
         execution    ExecutionTime of the whole run [s]
-coveredCells(case, time)
+coveredCells(case, time=None)
     number of cells with alpha.solid > 0 in <case>/<time>/alpha.solid
+    (time: the case's latest time folder when None)
+meshCells(case)
+    number of cells, from <case>/log.blockMesh
 median(values), table(header, rows) (markdown), writeTable(path, header, rows)
 """
 import os
@@ -59,7 +62,27 @@ def stepTimes(log, warm=3):
     return out
 
 
-def coveredCells(case, time):
+def meshCells(case):
+    with open(os.path.join(case, 'log.blockMesh')) as f:
+        for line in f:
+            if 'nCells:' in line:
+                return int(line.split()[1])
+    raise RuntimeError(case + '/log.blockMesh: no nCells')
+
+
+def latestTime(case):
+    times = []
+    for t in os.listdir(case):
+        try:
+            times.append((float(t), t))
+        except ValueError:
+            pass
+    return max(times)[1]
+
+
+def coveredCells(case, time=None):
+    if time is None:
+        time = latestTime(case)
     path = os.path.join(case, str(time), 'alpha.solid')
     with open(path) as f:
         text = f.read()

@@ -27,10 +27,8 @@ import benchTools as bt
 def readRun(case):
     r = {'cells': None, 'steps': 0, 'cpu': None, 'flow': None,
          'coupling': None, 'DEM': None, 'vt': None, 'err': None}
-    with open(os.path.join(case, 'log.blockMesh')) as f:
-        for line in f:
-            if 'nCells:' in line:
-                r['cells'] = int(line.split()[1])
+    if os.path.exists(os.path.join(case, 'log.blockMesh')):
+        r['cells'] = bt.meshCells(case)
     reTot = re.compile(r'totals: flow = ([0-9.eE+-]+) s, coupling = '
                        r'([0-9.eE+-]+) s, DEM = ([0-9.eE+-]+) s')
     log = os.path.join(case, 'log.blockSettlingFoam')
