@@ -59,6 +59,10 @@ def main(machine):
            'times are per process (ExecutionTime); wall times include '
            'waiting for a core. The solver and libraries were run from one '
            'snapshot (tests/benchmarks/work/build) taken at the start.', '']
+    if os.path.exists('NOTES.md'):
+        out += ['What the numbers say, and the costs found with them (perf), '
+                'are in [NOTES.md](NOTES.md) (written by hand after a run: '
+                'check its date against the one above).', '']
     for name, table, title in SECTIONS:
         if name not in ran:
             continue

@@ -11,8 +11,11 @@ sweep.md, sweep.csv and sweep.png in the current folder.
 Observed order of convergence, per variant:
   - fit: least-squares slope of log|error| against log(h) over the runs
     (error against the digitised reference, itself uncertain by ~1%);
-  - reference-free, for each triplet of resolutions n, 2n, 4n:
-    p = ln(|v_n - v_2n| / |v_2n - v_4n|) / ln 2.
+  - reference-free, from the three finest resolutions n1 < n2 < n3 with
+    v_n = v + C n^-p:  (v_n1 - v_n2)/(v_n2 - v_n3)
+                       = (n1^-p - n2^-p)/(n2^-p - n3^-p), solved for p
+    (for n, 2n, 4n: p = ln(|v_n - v_2n| / |v_2n - v_4n|) / ln 2); not
+    defined when the differences change sign (oscillating convergence).
 """
 import math
 import os
@@ -62,11 +65,27 @@ def order(rows):
         fit = sum((a - mx)*(b - my) for a, b in zip(X, Y))/sxx
     byRes = {x['res']: x['vt'] for x in rows if x['vt'] is not None}
     trip = []
-    for n in sorted(byRes):
-        if 2*n in byRes and 4*n in byRes:
-            a, b = abs(byRes[n] - byRes[2*n]), abs(byRes[2*n] - byRes[4*n])
-            if a > 0 and b > 0:
-                trip.append((n, math.log(a/b)/math.log(2)))
+    if len(byRes) >= 3:
+        n1, n2, n3 = sorted(byRes)[-3:]
+        d12, d23 = byRes[n1] - byRes[n2], byRes[n2] - byRes[n3]
+        if d12*d23 > 0:
+            q = d12/d23
+
+            def f(p):
+                return (n1**-p - n2**-p)/(n2**-p - n3**-p) - q
+            lo, hi = 0.05, 8.0
+            if f(lo)*f(hi) < 0:
+                for _ in range(100):
+                    mid = 0.5*(lo + hi)
+                    if f(lo)*f(mid) <= 0:
+                        hi = mid
+                    else:
+                        lo = mid
+                trip.append(((n1, n2, n3), 0.5*(lo + hi)))
+            else:
+                trip.append(((n1, n2, n3), None))
+        else:
+            trip.append(((n1, n2, n3), None))
     return fit, trip
 
 
@@ -116,7 +135,9 @@ def main(work, machine):
         s += ('fit of |error| against h: %.2f' % fit) if fit is not None \
             else 'fit: too few runs with a terminal velocity'
         for n, p in trip:
-            s += '; reference-free from d/%d, d/%d, d/%d: %.2f' % (n, 2*n, 4*n, p)
+            s += '; reference-free from d/%d, d/%d, d/%d: %s' % (
+                n + ('%.2f' % p if p is not None else
+                     'not defined (not monotone or outside 0.05..8)',))
         notes.append(s + '.')
     bt.writeTable('sweep.md', header, table,
                   '### Settling disk: speed against error '
