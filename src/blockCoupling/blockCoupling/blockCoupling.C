@@ -282,6 +282,20 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
         dimensionedVector(dimForce/dimVolume, Zero),
         zeroGradientFvPatchVectorField::typeName
     ),
+    rhoSolidAx_
+    (
+        IOobject
+        (
+            "rhoSolidAx",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimForce/dimArea, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
     fRot_
     (
         IOobject
@@ -441,8 +455,10 @@ void Foam::blockCoupling::updateContactForce()
     const label nB = w.nBlocks();
 
     vectorField& rA = rhoSolidA_.primitiveFieldRef();
+    scalarField& rAx = rhoSolidAx_.primitiveFieldRef();
     vectorField& fR = fRot_.primitiveFieldRef();
     rA = Zero;
+    rAx = Zero;
     fR = Zero;
 
     if (contactBodyForce_)
@@ -461,6 +477,7 @@ void Foam::blockCoupling::updateContactForce()
             const vector a = Fc/B.mass;
             const vector dw = solveInertia(inertiaWorld(b), Tc);
             const point xb = foamVector(B.x);
+            const scalar ax = a & xb;
             const scalar rhob = density(b);
 
             const labelList& cells = cells_[b];
@@ -469,58 +486,20 @@ void Foam::blockCoupling::updateContactForce()
                 const label c = cells[i];
                 const scalar wc = rhob*phi_[b][i];
                 rA[c] += wc*a;
+                rAx[c] += wc*ax;
                 fR[c] += wc*(dw ^ (centroids_[b][i] - xb));
             }
         }
     }
 
     rhoSolidA_.correctBoundaryConditions();
+    rhoSolidAx_.correctBoundaryConditions();
     fRot_.correctBoundaryConditions();
 
-    // Face acceleration: solid-density weighted mean of the two sides
-    const labelUList& own = mesh_.owner();
-    const labelUList& nei = mesh_.neighbour();
-    const scalarField& rS = rhoSolid_.primitiveField();
-
-    surfaceVectorField af
-    (
-        IOobject("aContactf", mesh_.time().timeName(), mesh_),
-        mesh_,
-        dimensionedVector(dimAcceleration, Zero)
-    );
-    vectorField& afI = af.primitiveFieldRef();
-    forAll(own, facei)
-    {
-        const scalar s = rS[own[facei]] + rS[nei[facei]];
-        if (s > VSMALL)
-        {
-            afI[facei] = (rA[own[facei]] + rA[nei[facei]])/s;
-        }
-    }
-    forAll(af.boundaryField(), patchi)
-    {
-        const fvPatchScalarField& rSp = rhoSolid_.boundaryField()[patchi];
-        const fvPatchVectorField& rAp = rhoSolidA_.boundaryField()[patchi];
-        fvsPatchVectorField& afp = af.boundaryFieldRef()[patchi];
-
-        const scalarField rSi(rSp.patchInternalField());
-        const vectorField rAi(rAp.patchInternalField());
-        scalarField rSn(rSi);
-        vectorField rAn(rAi);
-        if (rSp.coupled())
-        {
-            rSn = rSp.patchNeighbourField();
-            rAn = rAp.patchNeighbourField();
-        }
-        forAll(afp, i)
-        {
-            const scalar s = rSi[i] + rSn[i];
-            afp[i] = (s > VSMALL ? (rAi[i] + rAn[i])/s : vector::zero);
-        }
-    }
-
+    // Each block's potential form about its own centre (see the header)
     fContactf_ =
-        -(af & mesh_.Cf())*fvc::snGrad(rhoSolid_)
+        -(fvc::snGrad(rhoSolidA_) & mesh_.Cf())
+      + fvc::snGrad(rhoSolidAx_)
       + (fvc::interpolate(fRot_) & mesh_.Sf())/mesh_.magSf();
 }
 

@@ -47,15 +47,24 @@ Description
     a_b = Fc_b/m_b and an angular acceleration dw_b = I_b^-1 Tc_b, is applied
     to the mixture in the block's cells, face-based like interFoam's
     gravity term so that a heavy block resting on the bed balances its
-    submerged weight exactly (no spurious currents):
+    submerged weight exactly (no spurious currents). Each block's
+    translational part is the potential form of its own uniform
+    acceleration about its own centre, summed over the blocks:
     \verbatim
-        fContact_f = -(a_f & C_f) snGrad(rhoSolid)
+        fContact_f = sum_b -(a_b & (C_f - x_b)) snGrad(rho_b phi_b)
                    + interpolate(sum_b rho_b phi_b dw_b ^ (x_c - x_b)) & n_f
-        a_f        = (rhoSolidA_P + rhoSolidA_N)/(rhoSolid_P + rhoSolid_N),
-        rhoSolidA  = sum_b rho_b phi_b a_b
+                   = -(snGrad(rhoSolidA) & C_f) + snGrad(rhoSolidAx)
+                   + interpolate(...) & n_f,
+        rhoSolidA  = sum_b rho_b phi_b a_b,
+        rhoSolidAx = sum_b rho_b phi_b (a_b & x_b)
     \endverbatim
-    For a resting block, rho_b a_b = -(rho_b - rho_l) g and the first term
-    cancels the solver's -(g & C_f) snGrad(rho) face by face.
+    Per block, -(a_b & (x - x_b)) grad(rho_b phi_b) = rho_b phi_b a_b minus
+    an exact discrete gradient that p_rgh takes up, so two blocks in contact
+    with opposite accelerations each get their own force (one acceleration
+    blended over the faces between them would leave a spurious force there
+    that grows with the distance from the origin). For a resting block,
+    rho_b a_b = -(rho_b - rho_l) g and the first term cancels the solver's
+    -(g & C_f) snGrad(rho) face by face, up to that gradient.
 
     Rigid-body velocity (eq. 16) after the DEM step:
     \verbatim
@@ -174,6 +183,9 @@ class blockCoupling
 
         //- sum_b rho_b phi_b a_b (contact acceleration)
         volVectorField rhoSolidA_;
+
+        //- sum_b rho_b phi_b (a_b & x_b)
+        volScalarField rhoSolidAx_;
 
         //- Rotational part of the contact body force
         volVectorField fRot_;
