@@ -339,7 +339,7 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
 {
     const label nB = blocks_.world().nBlocks();
 
-    if (fraction_.nSubSample() < 1 || dict_.getOrDefault<label>("nSubSample", 1) < 1)
+    if (dict_.getOrDefault<label>("nSubSample", 1) < 1)
     {
         FatalIOErrorInFunction(dict_)
             << "Entry nSubSample in " << dict_.objectPath()

@@ -100,10 +100,16 @@ Usage
         nSubSample       | sub-samples per triangle/tet edge    | no  | 8 (2D), 4 (3D)
         maxBlockCourant  | block motion per step / cell size    | no  | 0.1
         maxVelocity      | divergence bound on mag(U) [m/s]     | yes |
-        muSolid          | solid viscosity [Pa s]               | no  | 0
+        muSolid          | solid viscosity [Pa s] (*)           | no  | 0
         contactBodyForce | apply last contact force in the flow | no  | true
         nReport          | blocks listed in the log per step    | no  | 5
     \endtable
+
+    (*) The paper's mu_p = 0 is the default. A rigid motion has no strain, so
+    mu_p only acts on the faces between solid and liquid cells, where
+    mu_p = 0 halves the (linearly interpolated) face viscosity and the drag
+    with it; the validation cases set muSolid to the liquid's mu (settling
+    disk at d/8: 0.66 instead of 0.97 u_ref).
 
 SourceFiles
     blockCoupling.C
