@@ -17,7 +17,8 @@ when present. Prints "key value" lines:
     maxOverlapRatio         largest overlap between elements of different
                             blocks over the smaller radius
     nOutside                elements outside the tank (mesh bounds)
-    peakHeightStar, footprintStar, reposeAngle   (from depositProfile, if any)
+    peakHeightStar, widthStar, reposeAngle, nInMound   (from the last row of
+                            depositProfile, if any; lengths over L)
     ok                      1 when nMoving = 0, nOutside = 0 and
                             maxOverlapRatio <= F (default 0.05), else 0
 Exit status 0 when ok, 1 otherwise.
@@ -37,8 +38,7 @@ from snapshots import all_blocks                         # noqa: E402
 def mesh_bounds(case):
     with open(os.path.join(case, 'constant', 'polyMesh', 'points')) as f:
         text = f.read()
-    j = text.index('(', text.index('FoamFile'))
-    j = text.index('(', text.index('}', j))
+    j = text.index('(', text.index('}', text.index('FoamFile')))
     pts = np.array(re.findall(r'\(([^()]*)\)', text[j:]), dtype=object)
     xyz = np.array([[float(v) for v in p.split()] for p in pts])
     return xyz.min(axis=0), xyz.max(axis=0)
@@ -113,12 +113,12 @@ def main(argv=None):
         h, _, dn, dr = pbs.joined_table(case, 'depositProfile.dat')
         if dr is not None and len(dr):
             for key, col in (('peakHeightStar', 'peakHeight'),
-                             ('footprintStar', 'footprint'),
-                             ('reposeAngle', 'reposeAngle')):
-                match = [n for n in dn if n.startswith(col)]
-                if match:
-                    val = dr[-1, dn.index(match[0])]
-                    if key.endswith('Star') and not match[0].endswith('Star'):
+                             ('widthStar', 'width'),
+                             ('reposeAngle', 'reposeAngle'),
+                             ('nInMound', 'nInMound')):
+                if col in dn:
+                    val = dr[-1, dn.index(col)]
+                    if key.endswith('Star'):
                         val /= L
                     out.append((key, val))
     except pbs.MissingData:
