@@ -74,8 +74,12 @@ int main(int argc, char *argv[])
 
     turbulence->validate();
 
-    // Initial state: rigid velocity in the blocks, projected fluxes
-    #include "correctRigid.H"
+    // Initial state: rigid velocity in the blocks, projected fluxes (a
+    // restart reads the corrected U, phi and Urigid of its start time)
+    if (!coupling.restarted())
+    {
+        #include "correctRigid.H"
+    }
     muEff =
         (1 - alphaSolid)*rhoLiquid*(laminarTransport.nu() + turbulence->nut())
       + alphaSolid*coupling.muSolid();

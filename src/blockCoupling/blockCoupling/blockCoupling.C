@@ -330,12 +330,13 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
             "Urigid",
             mesh.time().timeName(),
             mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
+            IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
         ),
         mesh,
         dimensionedVector(dimVelocity, Zero)
-    )
+    ),
+    restarted_(Urigid_.headerOk())
 {
     const label nB = blocks_.world().nBlocks();
 

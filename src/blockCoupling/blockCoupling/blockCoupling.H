@@ -200,7 +200,11 @@ class blockCoupling
         surfaceScalarField fContactf_;
 
         //- Velocity after the last rigid correction, before re-projection
+        //  (written, so that a restart continues the force evaluation)
         volVectorField Urigid_;
+
+        //- Urigid was read from the start time (a restart)
+        bool restarted_;
 
         //- Time series (master)
         autoPtr<OFstream> outPtr_;
@@ -345,6 +349,13 @@ public:
             const volVectorField& Urigid() const
             {
                 return Urigid_;
+            }
+
+            //- True if Urigid was read from the start time: a restart,
+            //  whose U is already rigid-corrected and re-projected
+            bool restarted() const
+            {
+                return restarted_;
             }
 
             //- Largest time step the block motion allows
