@@ -18,6 +18,9 @@ line each:
     highFrequencyShare share of the spectral power of the domain-averaged
                        |S| above f T = 1 (Hann-windowed periodogram of the
                        free-fall record, mean removed)
+    meanNutStar        time mean over the free fall of the fluid-averaged SGS
+                       viscosity, over U L (0 for a laminar run; Cs^2 for
+                       the Smagorinsky model)
 
 "Free fall" is from the start to the first instant with a contact force
 (the block touches the bed) or the end of the record. A reversal counts when
@@ -140,22 +143,27 @@ def main(argv=None):
     fall = (free[0, col['y']] - free[-1, col['y']])/L
 
     share = float('nan')
+    nutStar = float('nan')
     srs = joined(args.case, 'strainRate', 'strainRateStatistics.dat')
     if srs is not None:
         _, sn, sd = srs
         sc = {n: i for i, n in enumerate(sn)}
+        ts = sd[:, sc['Time']]
+        keep = ts <= t[-1]
         key = next((n for n in sn if n.lower().startswith('mean(mags')
                     or n.lower() == 'mags'), None)
         if key is not None:
-            ts, ss = sd[:, sc['Time']], sd[:, sc[key]]
-            keep = ts <= t[-1]
-            share = high_frequency_share(ts[keep], ss[keep], 1.0/T)
+            share = high_frequency_share(ts[keep], sd[keep, sc[key]], 1.0/T)
+        if 'mean(nut)' in sc and keep.sum() > 1:
+            nut = sd[keep, sc['mean(nut)']]
+            nutStar = np.trapz(nut, ts[keep])/(ts[keep][-1] - ts[keep][0])/(U*L)
 
     out = args.out or os.path.join(args.case, 'leafMotion.dat')
     lines = [
         ('tiltReversals', nTilt), ('lateralReversals', nLat),
         ('periodStar', period), ('descentStar', descent),
         ('fallStar', fall), ('highFrequencyShare', share),
+        ('meanNutStar', nutStar),
         ('freeFallEnd', t[-1]),
     ]
     with open(out, 'w') as f:
