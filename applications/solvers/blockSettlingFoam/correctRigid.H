@@ -12,59 +12,26 @@
 // hydrodynamic force uses Du/Dt = (U after the flow - rigid field)/dt,
 // which contains it (without it the body would not pay for pushing the
 // fluid it moves into, and the drag would depend on the number of steps).
+// With nRigidCorrectors = n > 1 (couplingProperties) the overwrite and the
+// re-projection are repeated n times; before each repeat the impulse the
+// last re-projection gave the solid is added to the blocks' velocities
+// (blockCoupling::absorbCorrection, the same mass-weighted mean as the
+// flow force), so that the field ends closer to both rigid in the solid
+// and solenoidal while momentum is conserved.
+// Skipped when no block covers a cell (a flow without blocks costs what
+// the flow step costs).
 // Done before the time index advances, so that U.oldTime() and
 // phi.oldTime() of the next step are the corrected fields and the ddt flux
 // correction sees a flux consistent with U.
+if (coupling.covered())
 {
-    coupling.correctVelocity(U);
-
-    phi = fvc::flux(U);
-
-    volScalarField pcorr
-    (
-        IOobject
-        (
-            "pcorr",
-            runTime.timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
-        mesh,
-        dimensionedScalar(p_rgh.dimensions(), Zero),
-        pcorrTypes
-    );
-
-    const surfaceScalarField rAUc
-    (
-        "rAUc",
-        runTime.deltaT()/fvc::interpolate(rho)
-    );
-
-    if (pcorr.needReference())
+    for (label corr = 0; corr < coupling.nRigidCorrectors(); ++corr)
     {
-        adjustPhi(phi, U, pcorr);
-    }
-
-    while (piso.correctNonOrthogonal())
-    {
-        fvScalarMatrix pcorrEqn
-        (
-            fvm::laplacian(rAUc, pcorr) == fvc::div(phi)
-        );
-
-        pcorrEqn.setReference(pRefCell, 0);
-        pcorrEqn.solve(mesh.solver("pcorr"));
-
-        if (piso.finalNonOrthogonalIter())
+        if (corr > 0)
         {
-            const surfaceScalarField dPhi(pcorrEqn.flux());
-            phi -= dPhi;
-            U -= fvc::reconstruct(dPhi);
-            U.correctBoundaryConditions();
+            coupling.absorbCorrection(U);
         }
-    }
 
-    Info<< "Rigid correction: ";
-    #include "continuityErrs.H"
+        #include "rigidProjection.H"
+    }
 }

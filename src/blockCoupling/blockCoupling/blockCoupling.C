@@ -239,6 +239,7 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
         dict_.getOrDefault<scalar>("muSolid", 0)
     ),
     contactBodyForce_(dict_.getOrDefault<bool>("contactBodyForce", true)),
+    nRigidCorrectors_(dict_.getOrDefault<label>("nRigidCorrectors", 1)),
     nReport_(dict_.getOrDefault<label>("nReport", 5)),
     alpha_
     (
@@ -359,6 +360,12 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
             << "Entry maxVelocity = " << maxVelocity_ << " in "
             << dict_.objectPath() << " must be positive"
             << exit(FatalIOError);
+    }
+    if (nRigidCorrectors_ < 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Entry nRigidCorrectors = " << nRigidCorrectors_ << " in "
+            << dict_.objectPath() << " must be >= 1" << exit(FatalIOError);
     }
     if (muSolid_.value() < 0)
     {
@@ -505,19 +512,17 @@ void Foam::blockCoupling::updateContactForce()
 }
 
 
-void Foam::blockCoupling::setFlowForces
+void Foam::blockCoupling::meanIncrement
 (
     const volVectorField& U,
-    const uniformDimensionedVectorField& g
-)
+    vectorField& dv,
+    vectorField& dw
+) const
 {
     const volVectorField& U0 = Urigid_;
-    clumpDEM::world& w = blocks_.world();
-    const clumpDEM::world& cw = w;
+    const clumpDEM::world& w = blocks_.world();
     const label nB = w.nBlocks();
     const scalarField& V = mesh_.V();
-    const scalar dt = mesh_.time().deltaTValue();
-    const vector gv = g.value();
 
     // Per block: [mass, first moment, momentum change, angular, inertia]
     scalarField M(nB, 0);
@@ -528,7 +533,7 @@ void Foam::blockCoupling::setFlowForces
 
     for (label b = 0; b < nB; ++b)
     {
-        const point xb = foamVector(cw.blockAt(b).x);
+        const point xb = foamVector(w.blockAt(b).x);
         const scalar rhob = density(b);
         const labelList& cells = cells_[b];
 
@@ -537,13 +542,12 @@ void Foam::blockCoupling::setFlowForces
             const label c = cells[i];
             const scalar wc = rhob*phi_[b][i]*V[c];
             const vector r = inPlane(centroids_[b][i] - xb);
-
-            const vector a = (U[c] - U0[c])/dt - gv;
+            const vector du = U[c] - U0[c];
 
             M[b] += wc;
             S[b] += wc*r;
-            P[b] += wc*a;
-            L[b] += wc*(r ^ a);
+            P[b] += wc*du;
+            L[b] += wc*(r ^ du);
             I[b] += wc*(magSqr(r)*tensor::I - sqr(r));
         }
     }
@@ -554,6 +558,47 @@ void Foam::blockCoupling::setFlowForces
     reduce(L, sumOp<vectorField>());
     reduce(I, sumOp<tensorField>());
 
+    dv.setSize(nB);
+    dw.setSize(nB);
+
+    for (label b = 0; b < nB; ++b)
+    {
+        dv[b] = Zero;
+        dw[b] = Zero;
+
+        if (M[b] > VSMALL)
+        {
+            // About the discrete centre of mass
+            const vector s = S[b]/M[b];
+            const vector Ld = L[b] - (s ^ P[b]);
+            const tensor Id = I[b] - M[b]*(magSqr(s)*tensor::I - sqr(s));
+
+            dv[b] = P[b]/M[b];
+            dw[b] = solveInertia(Id, Ld);
+            planar(dv[b], dw[b]);
+        }
+    }
+}
+
+
+void Foam::blockCoupling::setFlowForces
+(
+    const volVectorField& U,
+    const uniformDimensionedVectorField& g
+)
+{
+    clumpDEM::world& w = blocks_.world();
+    const clumpDEM::world& cw = w;
+    const label nB = w.nBlocks();
+    const scalar dt = mesh_.time().deltaTValue();
+    const vector gv = g.value();
+
+    // <Du/Dt> dt and the discrete angular-velocity change; gravity's part
+    // of the angular change about the discrete centre of mass is zero
+    vectorField dv;
+    vectorField dw;
+    meanIncrement(U, dv, dw);
+
     for (label b = 0; b < nB; ++b)
     {
         const clumpDEM::world::block& B = cw.blockAt(b);
@@ -561,18 +606,10 @@ void Foam::blockCoupling::setFlowForces
         vector F(Zero);
         vector T(Zero);
 
-        if (M[b] > VSMALL && !B.fixed)
+        if (massDisc_[b] > VSMALL && !B.fixed)
         {
-            // About the discrete centre of mass
-            const vector s = S[b]/M[b];
-            const vector Ld = L[b] - (s ^ P[b]);
-            const tensor Id = I[b] - M[b]*(magSqr(s)*tensor::I - sqr(s));
-
-            const vector aMean = P[b]/M[b];           // <Du/Dt> - g
-            const vector dw = solveInertia(Id, Ld);   // angular acceleration
-
-            F = B.mass*aMean;
-            T = inertiaWorld(b) & dw;
+            F = B.mass*(dv[b]/dt - gv);
+            T = inertiaWorld(b) & (dw[b]/dt);
             planar(F, T);
 
             if (contactBodyForce_)
@@ -598,6 +635,41 @@ void Foam::blockCoupling::setFlowForces
 
         w.setExternal(b, demVector(F), demVector(T));
     }
+}
+
+
+void Foam::blockCoupling::absorbCorrection(const volVectorField& U)
+{
+    clumpDEM::world& w = blocks_.world();
+
+    vectorField dv;
+    vectorField dw;
+    meanIncrement(U, dv, dw);
+
+    for (label b = 0; b < w.nBlocks(); ++b)
+    {
+        clumpDEM::world::block& B = w.blockAt(b);
+        if (massDisc_[b] > VSMALL && !B.fixed)
+        {
+            B.v += demVector(dv[b]);
+            B.omega += demVector(dw[b]);
+        }
+    }
+}
+
+
+bool Foam::blockCoupling::covered() const
+{
+    bool any = false;
+    forAll(cells_, b)
+    {
+        if (cells_[b].size())
+        {
+            any = true;
+            break;
+        }
+    }
+    return returnReduce(any, orOp<bool>());
 }
 
 

@@ -92,6 +92,7 @@ Usage
     maxVelocity       1;      // [m/s] |U| above this: divergence
     muSolid           0;      // [Pa s] solid viscosity of eq. (5)
     contactBodyForce  true;   // Sharma & Patankar contact body force
+    nRigidCorrectors  1;      // rigid overwrite + re-projection passes
     nReport           5;      // blocks reported in the log each step
     \endverbatim
 
@@ -102,6 +103,7 @@ Usage
         maxVelocity      | divergence bound on mag(U) [m/s]     | yes |
         muSolid          | solid viscosity [Pa s] (*)           | no  | 0
         contactBodyForce | apply last contact force in the flow | no  | true
+        nRigidCorrectors | rigid overwrite + pcorr passes (**)  | no  | 1
         nReport          | blocks listed in the log per step    | no  | 5
     \endtable
 
@@ -110,6 +112,10 @@ Usage
     mu_p = 0 halves the (linearly interpolated) face viscosity and the drag
     with it; the validation cases set muSolid to the liquid's mu (settling
     disk at d/8: 0.66 instead of 0.97 u_ref).
+
+    (**) Passes after the first add the re-projection's impulse on the
+    solid to the blocks' velocities (absorbCorrection) before the next
+    overwrite, see blockSettlingFoam's correctRigid.H.
 
 SourceFiles
     blockCoupling.C
@@ -157,6 +163,9 @@ class blockCoupling
         dimensionedScalar muSolid_;
 
         bool contactBodyForce_;
+
+        //- Rigid correction + re-projection passes per step
+        label nRigidCorrectors_;
 
         label nReport_;
 
@@ -227,6 +236,16 @@ class blockCoupling
         //- Remove out-of-plane components (2D): forces in plane,
         //  torques about the empty axis
         void planar(vector& F, vector& T) const;
+
+        //- Per block: mass-weighted mean of U - Urigid over its cells (dv)
+        //  and the discrete angular-velocity change about its discrete
+        //  centre of mass (dw), reduced over processors
+        void meanIncrement
+        (
+            const volVectorField& U,
+            vectorField& dv,
+            vectorField& dw
+        ) const;
 
         //- Element resolution checks (warning < 2 cells, error < 1 cell)
         void checkResolution() const;
@@ -344,6 +363,21 @@ public:
             //- Rigid-body velocity in covered cells (step 5); keeps the
             //  result as Urigid, the U0 of the next force evaluation
             void correctVelocity(volVectorField& U);
+
+            //- Add the mean change of U since the last rigid correction
+            //  (a re-projection's impulse on the solid) to the blocks'
+            //  velocity and angular velocity (momentum-conserving rigidity
+            //  projection without a DEM advance)
+            void absorbCorrection(const volVectorField& U);
+
+            //- True if any block covers a cell (on any processor)
+            bool covered() const;
+
+            //- Rigid correction + re-projection passes per step
+            label nRigidCorrectors() const
+            {
+                return nRigidCorrectors_;
+            }
 
             //- The last rigid-corrected velocity
             const volVectorField& Urigid() const
