@@ -148,7 +148,9 @@ void Foam::blockCoupling::checkResolution() const
                 }
             }
 
-            const label celli = mesh_.findCell(x);
+            // solidFraction's octree (cached cell boxes; same cell as
+            // mesh_.findCell(x), whose tree recomputes every box it visits)
+            const label celli = fraction_.findCell(x);
             scalar h = (celli >= 0 ? fraction_.cellSize(celli) : -1);
             reduce(h, maxOp<scalar>());
 

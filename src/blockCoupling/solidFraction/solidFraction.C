@@ -3,9 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "solidFraction.H"
-#include "treeBoundBox.H"
-#include "indexedOctree.H"
-#include "treeDataCell.H"
+#include "Random.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -202,6 +200,24 @@ Foam::scalar Foam::solidFraction::sample
 }
 
 
+const Foam::treeBoundBoxList& Foam::solidFraction::cellBb() const
+{
+    if (!cellBbPtr_.valid())
+    {
+        const pointField& pts = mesh_.points();
+        const labelListList& cellPoints = mesh_.cellPoints();
+
+        cellBbPtr_.reset(new treeBoundBoxList(mesh_.nCells()));
+        treeBoundBoxList& bbs = cellBbPtr_();
+        forAll(bbs, celli)
+        {
+            bbs[celli] = treeBoundBox(boundBox(pts, cellPoints[celli], false));
+        }
+    }
+    return cellBbPtr_();
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::solidFraction::solidFraction(const fvMesh& mesh, const label nSubSample)
@@ -222,10 +238,81 @@ Foam::solidFraction::solidFraction(const fvMesh& mesh, const label nSubSample)
             }
         }
     }
+
+    // Built here, on all processors together (the tet decomposition of the
+    // inside test may communicate)
+    tree();
+    cellBb();
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::indexedOctree<Foam::treeDataCell>&
+Foam::solidFraction::tree() const
+{
+    if (!treePtr_.valid())
+    {
+        // The tet base points of the CELL_TETS inside test: built before
+        // any search since their construction is collective (as in
+        // polyMesh::findCell)
+        (void)mesh_.tetBasePtIs();
+
+        // Overall box, random extension and octree parameters of
+        // polyMesh::cellTree(), but with the cell boxes cached
+        treeBoundBox overallBb(mesh_.points());
+        const scalar thickness = overallBb.span()[emptyDir_];
+        Random rndGen(261782);
+        overallBb = overallBb.extend(rndGen, 1e-4);
+        overallBb.min() -= point(ROOTVSMALL, ROOTVSMALL, ROOTVSMALL);
+        overallBb.max() += point(ROOTVSMALL, ROOTVSMALL, ROOTVSMALL);
+
+        if (twoD_)
+        {
+            // An octree also halves the empty direction at every level:
+            // with the box of the one-cell-thick slab, every cell is in
+            // both halves, the duplicity limit stops the refinement after
+            // two or three levels and each leaf holds thousands of cells
+            // (0.5 ms per findInside at 102,400 cells). Stretched so that
+            // the slab stays in the lower half down to the deepest level
+            // (2^maxLevel*thickness/4 above it), only the plane is divided.
+            const scalar zmin = overallBb.min()[emptyDir_];
+            overallBb.max()[emptyDir_] =
+                zmin + pow(scalar(2), maxTreeLevel_ + 2)*thickness;
+        }
+
+        treePtr_.reset
+        (
+            new indexedOctree<treeDataCell>
+            (
+                treeDataCell(true, mesh_, polyMesh::CELL_TETS),
+                overallBb,
+                maxTreeLevel_,
+                10,     // leafsize
+                5.0     // duplicity
+            )
+        );
+    }
+    return treePtr_();
+}
+
+
+Foam::label Foam::solidFraction::findCell(const point& p) const
+{
+    if (mesh_.nCells() == 0)
+    {
+        return -1;
+    }
+    return tree().findInside(p);
+}
+
+
+void Foam::solidFraction::clearOut()
+{
+    treePtr_.clear();
+    cellBbPtr_.clear();
+}
+
 
 Foam::scalar Foam::solidFraction::cellSize(const label celli) const
 {
@@ -247,7 +334,8 @@ void Foam::solidFraction::cover
     const UList<scalar>& radii,
     DynamicList<label>& cells,
     DynamicList<scalar>& fraction,
-    DynamicList<point>& centroids
+    DynamicList<point>& centroids,
+    const bool cachedBoxes
 ) const
 {
     cells.clear();
@@ -279,11 +367,19 @@ void Foam::solidFraction::cover
         return;
     }
 
-    const labelList candidates(mesh_.cellTree().findBox(treeBoundBox(bb)));
+    // Candidates in ascending order (independent of the search tree)
+    labelList candidates
+    (
+        cachedBoxes
+      ? tree().findBox(treeBoundBox(bb))
+      : mesh_.cellTree().findBox(treeBoundBox(bb))
+    );
+    Foam::sort(candidates);
 
     const pointField& pts = mesh_.points();
     const labelListList& cellPoints = mesh_.cellPoints();
     const pointField& C = mesh_.cellCentres();
+    const treeBoundBoxList* bbsPtr = cachedBoxes ? &cellBb() : nullptr;
 
     DynamicList<label> ids(centres.size());
 
@@ -292,7 +388,10 @@ void Foam::solidFraction::cover
         const labelList& cp = cellPoints[celli];
 
         // Cell bounding box
-        boundBox cbb(pts, cp, false);
+        const boundBox cbb
+        (
+            bbsPtr ? boundBox((*bbsPtr)[celli]) : boundBox(pts, cp, false)
+        );
 
         // Elements whose ball overlaps the cell's box; full cover test
         ids.clear();

@@ -23,9 +23,16 @@ Description
     Method (works on any mesh; uses the cell's own points and faces, no
     assumption of a hex or uniform spacing):
     - candidate cells: the cells whose bounding boxes overlap the bounding
-      box of the union, from the mesh's cell octree (polyMesh::cellTree), so
-      the cost grows with the number of cells near the block, not with the
-      mesh size times the number of elements;
+      box of the union, from a cell octree owned by this class and built
+      once at construction with cached cell bounding boxes (polyMesh's own
+      cellTree() recomputes the box of every cell it visits from its faces
+      and points, and on a 2D mesh stops refining after a few levels since
+      each cell straddles the halving of the empty direction), taken in
+      ascending cell order, so the cost grows with the number of cells near
+      the block, not with the mesh size times the number of elements; the
+      same cached boxes serve the per-cell element tests. The mesh is assumed
+      static: a moving or topo-changing mesh would need the boxes and the
+      tree rebuilt (call clearOut() after the mesh changes);
     - a cell whose points all lie inside one element (convex) is fully
       covered (phi = 1, centroid = cell centre); a cell that no element's
       ball overlaps is left out;
@@ -54,6 +61,10 @@ SourceFiles
 #include "fvMesh.H"
 #include "volMesh.H"
 #include "DynamicList.H"
+#include "treeBoundBoxList.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
+#include "autoPtr.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -68,6 +79,9 @@ class solidFraction
 {
     // Private data
 
+        //- Depth of the cell octree (that of polyMesh::cellTree())
+        static constexpr label maxTreeLevel_ = 8;
+
         //- The mesh
         const fvMesh& mesh_;
 
@@ -79,6 +93,12 @@ class solidFraction
 
         //- True on a 2D (one cell thick) mesh
         bool twoD_;
+
+        //- Bounding box of each cell (from its points), built on demand
+        mutable autoPtr<treeBoundBoxList> cellBbPtr_;
+
+        //- Cell octree with cached cell boxes, built on demand
+        mutable autoPtr<indexedOctree<treeDataCell>> treePtr_;
 
 
     // Private Member Functions
@@ -116,6 +136,9 @@ class solidFraction
         //- 2D: face of celli on the empty side (-1 if none)
         label emptyFace(const label celli) const;
 
+        //- Bounding boxes of all cells
+        const treeBoundBoxList& cellBb() const;
+
 
 public:
 
@@ -143,15 +166,33 @@ public:
         //  cube root of the volume in 3D
         scalar cellSize(const label celli) const;
 
+        //- Cell octree (all cells, cached boxes, CELL_TETS inside test),
+        //  with the parameters of polyMesh::cellTree() except, on 2D
+        //  meshes, a box stretched in the empty direction so that only the
+        //  plane is subdivided; built at construction
+        const indexedOctree<treeDataCell>& tree() const;
+
+        //- Cell (of this processor) containing p, -1 if none; same result
+        //  as polyMesh::findCell(p) (CELL_TETS) without polyMesh's tree
+        label findCell(const point& p) const;
+
+        //- Drop the cached boxes and tree (to call after the mesh moved or
+        //  changed; they are rebuilt at the next use)
+        void clearOut();
+
         //- Cells (of this processor) covered by the union of the elements,
-        //  their covered fraction in (0, 1] and covered-part centroids
+        //  their covered fraction in (0, 1] and covered-part centroids.
+        //  cachedBoxes = false takes the candidates from polyMesh::cellTree()
+        //  and recomputes the cell boxes (the former method, kept to check
+        //  that both give the same cells, fractions and centroids)
         void cover
         (
             const UList<point>& centres,
             const UList<scalar>& radii,
             DynamicList<label>& cells,
             DynamicList<scalar>& fraction,
-            DynamicList<point>& centroids
+            DynamicList<point>& centroids,
+            const bool cachedBoxes = true
         ) const;
 };
 

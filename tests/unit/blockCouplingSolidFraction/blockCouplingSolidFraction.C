@@ -6,7 +6,9 @@ Description
     fraction of the cells by a union of discs (2D mesh) or spheres (3D mesh)
     against exact areas/volumes, first moments (centroid), bounds, the union
     (overlaps counted once), graded (non-uniform) meshes, and that only
-    cells near the elements are returned.
+    cells near the elements are returned; the cached-box octree gives the
+    same cover as polyMesh::cellTree() and findCell the same cell as
+    polyMesh::findCell.
 
     Each test meshes a small case with blockMesh in a temporary folder.
 
@@ -16,6 +18,7 @@ Description
 
 #include "fvCFD.H"
 #include "solidFraction.H"
+#include "Random.H"
 #include "meshCase.H"
 
 namespace
@@ -184,4 +187,110 @@ TEST(solidFraction, elementOutsideMeshGivesNothing)
     coverage cv;
     sf.cover(c, r, cv.cells, cv.frac, cv.cents);
     EXPECT_EQ(cv.cells.size(), 0);
+}
+
+
+namespace
+{
+
+// Cover with the cached boxes (own octree) and without (polyMesh::cellTree
+// and boxes recomputed from the points): same cells in the same order,
+// same fractions and centroids to the bit
+void expectSameCover
+(
+    const solidFraction& sf,
+    const pointField& c,
+    const scalarField& r
+)
+{
+    coverage cached, uncached;
+    sf.cover(c, r, cached.cells, cached.frac, cached.cents, true);
+    sf.cover(c, r, uncached.cells, uncached.frac, uncached.cents, false);
+
+    ASSERT_GT(cached.cells.size(), 0);
+    ASSERT_EQ(cached.cells.size(), uncached.cells.size());
+    forAll(cached.cells, i)
+    {
+        EXPECT_EQ(cached.cells[i], uncached.cells[i]);
+        EXPECT_EQ(cached.frac[i], uncached.frac[i]);
+        for (direction k = 0; k < 3; ++k)
+        {
+            EXPECT_EQ(cached.cents[i][k], uncached.cents[i][k]);
+        }
+    }
+}
+
+} // namespace
+
+
+TEST(solidFraction, cachedBoxesGiveTheSameCover2D)
+{
+    const double dz = 0.03;
+    meshCase mc("cached2D", 30, 25, 1, 1, dz, "(4 0.3 1)");
+    solidFraction sf(*mc.mesh, 6);
+
+    // A clump of overlapping discs, one of them across the wall x = 1
+    const pointField c
+    ({
+        point(0.6, 0.35, 0.5*dz),
+        point(0.7, 0.4, 0.5*dz),
+        point(0.97, 0.3, 0.5*dz),
+        point(0.2, 0.8, 0.5*dz)
+    });
+    const scalarField r({0.12, 0.08, 0.06, 0.03});
+    expectSameCover(sf, c, r);
+}
+
+
+TEST(solidFraction, cachedBoxesGiveTheSameCover3D)
+{
+    meshCase mc("cached3D", 12, 10, 9, 1, 1, "(3 0.5 2)", true);
+    solidFraction sf(*mc.mesh, 3);
+
+    const pointField c
+    ({
+        point(0.45, 0.5, 0.55),
+        point(0.6, 0.45, 0.5),
+        point(0.1, 0.9, 0.95)
+    });
+    const scalarField r({0.2, 0.15, 0.12});
+    expectSameCover(sf, c, r);
+}
+
+
+TEST(solidFraction, findCellAsPolyMesh)
+{
+    const double dz = 0.03;
+    meshCase mc("findCell", 30, 25, 1, 1, dz, "(4 0.3 1)");
+    const fvMesh& mesh = *mc.mesh;
+    solidFraction sf(mesh, 2);
+
+    // Points inside (random, cell centres, cell points) and outside
+    Random rnd(1234);
+    label nFound = 0;
+    for (label i = 0; i < 500; ++i)
+    {
+        const point p
+        (
+            rnd.sample01<scalar>(),
+            rnd.sample01<scalar>(),
+            dz*rnd.sample01<scalar>()
+        );
+        const label celli = sf.findCell(p);
+        EXPECT_EQ(celli, mesh.findCell(p))
+            << "at (" << p.x() << " " << p.y() << " " << p.z() << ")";
+        if (celli >= 0)
+        {
+            ++nFound;
+            EXPECT_TRUE(mesh.pointInCell(p, celli));
+        }
+    }
+    EXPECT_EQ(nFound, 500);
+
+    forAll(mesh.C(), celli)
+    {
+        EXPECT_EQ(sf.findCell(mesh.C()[celli]), celli);
+    }
+    EXPECT_EQ(sf.findCell(point(1.5, 0.5, 0.5*dz)), -1);
+    EXPECT_EQ(sf.findCell(point(0.5, -0.01, 0.5*dz)), -1);
 }
