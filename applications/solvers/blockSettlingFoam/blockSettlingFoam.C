@@ -20,15 +20,16 @@ Description
        solid: muEff = (1 - alpha)(mu_l + rho_l nu_t) + alpha mu_p), gravity
        in p_rgh form and the blocks' last contact forces as a body force;
     2. hydrodynamic force and torque of every block from the change of the
-       mixture velocity over its cells (eq. 9-11, blockCoupling), set as the
+       mixture velocity over its cells since the step's start, relative to
+       the block's own rigid velocity (eq. 9-11, blockCoupling), set as the
        DEM's external forces;
     3. DEM advance over dt (sub-steps, contacts, gravity);
     4. solid fraction alpha.solid from the new element positions, rho, mu;
-    5. rigid-body velocity in the covered cells (eq. 16) and re-projection of
-       the face fluxes and velocity (pcorr), before the time index advances;
-       the pressure impulse of the re-projection on the solid becomes part
-       of the next step's hydrodynamic force (Du/Dt is taken from the rigid
-       field before the re-projection), so that momentum is conserved.
+    5. rigid-body velocity in the covered cells (eq. 16), the face fluxes
+       updated by its interpolated change, and re-projection (pcorr), before
+       the time index advances (skipped when no block covers a cell); the
+       pressure impulse of the re-projection on the solid becomes part of
+       the next step's hydrodynamic force, so that momentum is conserved.
 
     Fields: U, p_rgh, p (= p_rgh + rho g.h), alpha.solid (written).
     Dictionaries: constant/transportProperties (transportModel, nu, rho of

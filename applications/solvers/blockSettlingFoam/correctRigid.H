@@ -3,14 +3,15 @@
 //
 //     U    = sum_b phi_b u_b + (1 - alpha.solid) U      (coupling, kept as
 //                                                        the rigid field)
-//     phi  = flux(U)
+//     phi += flux(U - U_flow)  (the interpolated change; the flow step's
+//                               fluxes stay where U did not change)
 //     lapl(dt/rho_f, pcorr) = div(phi)
 //     phi -= (dt/rho_f) snGrad(pcorr) |Sf|,   U -= reconstruct(same)
 //
 // The correction is the pressure impulse that makes the overwritten field
 // solenoidal. Its effect on the solid is not lost: the next step's
-// hydrodynamic force uses Du/Dt = (U after the flow - rigid field)/dt,
-// which contains it (without it the body would not pay for pushing the
+// hydrodynamic force uses Du/Dt = (U after the flow - U0)/dt, U0 the
+// block's rigid velocity at the step's start, which contains it (without it the body would not pay for pushing the
 // fluid it moves into, and the drag would depend on the number of steps).
 // With nRigidCorrectors = n > 1 (couplingProperties) the overwrite and the
 // re-projection are repeated n times; before each repeat the impulse the

@@ -1,9 +1,14 @@
 // One rigid overwrite (eq. 16) and flux re-projection (pcorr), see
 // correctRigid.H
 {
-    coupling.correctVelocity(U);
+    // The overwrite changes U in the covered cells only: the face fluxes
+    // take the interpolated change, the flow step's (Rhie-Chow) fluxes stay
+    // elsewhere
+    const volVectorField Uflow("Uflow", U);
 
-    phi = fvc::flux(U);
+    coupling.correctVelocity(U, rho);
+
+    phi += fvc::flux(U - Uflow);
 
     volScalarField pcorr
     (

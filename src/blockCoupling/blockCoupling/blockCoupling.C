@@ -242,6 +242,10 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
     ),
     contactBodyForce_(dict_.getOrDefault<bool>("contactBodyForce", true)),
     nRigidCorrectors_(dict_.getOrDefault<label>("nRigidCorrectors", 1)),
+    blockReference_
+    (
+        dict_.getOrDefault<word>("velocityReference", "block") == "block"
+    ),
     nReport_(dict_.getOrDefault<label>("nReport", 5)),
     alpha_
     (
@@ -362,6 +366,16 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
             << "Entry maxVelocity = " << maxVelocity_ << " in "
             << dict_.objectPath() << " must be positive"
             << exit(FatalIOError);
+    }
+    {
+        const word ref(dict_.getOrDefault<word>("velocityReference", "block"));
+        if (ref != "block" && ref != "mixture")
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry velocityReference = " << ref << " in "
+                << dict_.objectPath() << " must be block or mixture"
+                << exit(FatalIOError);
+        }
     }
     if (nRigidCorrectors_ < 1)
     {
@@ -544,7 +558,9 @@ void Foam::blockCoupling::meanIncrement
             const label c = cells[i];
             const scalar wc = rhob*phi_[b][i]*V[c];
             const vector r = inPlane(centroids_[b][i] - xb);
-            const vector du = U[c] - U0[c];
+            const vector ub =
+                inPlane(foamVector(w.velocityAt(b, demVector(centroids_[b][i]))));
+            const vector du = U[c] - (blockReference_ ? ub : U0[c]);
 
             M[b] += wc;
             S[b] += wc*r;
@@ -675,16 +691,23 @@ bool Foam::blockCoupling::covered() const
 }
 
 
-void Foam::blockCoupling::correctVelocity(volVectorField& U)
+void Foam::blockCoupling::correctVelocity
+(
+    volVectorField& U,
+    const volScalarField& rho
+)
 {
     const clumpDEM::world& w = blocks_.world();
     const label nB = w.nBlocks();
 
     vectorField& Ui = U.primitiveFieldRef();
 
-    // Sum of phi_b u_b and of phi_b per cell (blocks may share cells)
+    // Sums of phi_b u_b and of phi_b per cell (blocks may share cells),
+    // weighted by rho_b for the mass-weighted blend
     scalarField phiSum(mesh_.nCells(), Zero);
     vectorField uSum(mesh_.nCells(), Zero);
+    scalarField phiSumRho(mesh_.nCells(), Zero);
+    vectorField uSumRho(mesh_.nCells(), Zero);
     DynamicList<label> touched;
 
     for (label b = 0; b < nB; ++b)
@@ -701,14 +724,29 @@ void Foam::blockCoupling::correctVelocity(volVectorField& U)
             }
             phiSum[c] += phi_[b][i];
             uSum[c] += phi_[b][i]*ub;
+            phiSumRho[c] += density(b)*phi_[b][i];
+            uSumRho[c] += density(b)*phi_[b][i]*ub;
         }
     }
+
+    const scalarField& rhoc = rho.primitiveField();
 
     for (const label c : touched)
     {
         const scalar s = phiSum[c];
         const scalar a = min(s, scalar(1));
-        Ui[c] = (a/s)*uSum[c] + (1 - a)*Ui[c];
+        if (blockReference_)
+        {
+            // Mass-weighted: the solid part of the cell takes the rigid
+            // velocity, the liquid part keeps U (momentum of the cell
+            // rho U = sum rho_b phi_b u_b + rho_l (1 - alpha) U)
+            const scalar m = min((a/s)*phiSumRho[c]/rhoc[c], scalar(1));
+            Ui[c] = (a/s)*uSumRho[c]/rhoc[c] + (1 - m)*Ui[c];
+        }
+        else
+        {
+            Ui[c] = (a/s)*uSum[c] + (1 - a)*Ui[c];
+        }
     }
 
     U.correctBoundaryConditions();

@@ -30,9 +30,19 @@ Description
         F_ext = m_b P_b/M_b - Fc_b         (m_b: the DEM's geometric mass)
         T_ext = I_b (I_d^-1 L_b) - Tc_b    (I_b: the DEM's inertia, world)
     \endverbatim
-    U0 is the field after the previous step's rigid correction (Urigid,
-    before the solver's flux re-projection, so that the pressure impulse of
-    the re-projection on the solid counts in the next force). The DEM
+    U0_c is (velocityReference block, the default) the block's own rigid
+    velocity u_b^n(x_c) at the start of the step, so that the block's new
+    velocity is the mass-weighted mean of the mixture velocity over its
+    cells, v^(n+1) = <U>_b (Sharma & Patankar's projection). With
+    velocityReference mixture it is the rigid-corrected mixture field Urigid
+    (the blend phi u_b + (1 - phi) U of the partly covered cells): then
+    v^(n+1) = v^n + <U - Urigid>_b, and every overwrite puts the momentum
+    sum_c rho_b phi (1 - phi)(u_b - U_l,c) V_c into the liquid of the partly
+    covered cells without the block paying for it: the liquid next to the
+    surface is dragged along for free and the drag is too low (settling
+    disk at d/8: 0.657 u_ref against 0.598 with block, reference 0.570).
+    Both keep the pressure impulse of the solver's re-projection on the
+    solid in the next force (it is part of U - U0). The DEM
     adds m_b g, which cancels the -m_b g in F_ext exactly, so the block's
     velocity changes by the mass-weighted mean change of the mixture
     velocity over its cells (and its angular velocity by the discrete
@@ -66,9 +76,14 @@ Description
     rho_b a_b = -(rho_b - rho_l) g and the first term cancels the solver's
     -(g & C_f) snGrad(rho) face by face, up to that gradient.
 
-    Rigid-body velocity (eq. 16) after the DEM step:
+    Rigid-body velocity (eq. 16) after the DEM step, with velocityReference
+    block mass-weighted (the solid part of the cell takes the rigid velocity,
+    the liquid part keeps U, so that with v = <U>_b the overwrite conserves
+    momentum exactly), with mixture volume-weighted as printed:
     \verbatim
-        U_c = sum_b phi_b,c u_b(x_c) + (1 - alpha.solid_c) U_c
+        block:   U_c = sum_b (rho_b phi_b,c/rho_c) u_b(x_c)
+                     + (1 - sum_b rho_b phi_b,c/rho_c) U_c
+        mixture: U_c = sum_b phi_b,c u_b(x_c) + (1 - alpha.solid_c) U_c
     \endverbatim
     (the solver then re-projects the face fluxes, see blockSettlingFoam).
 
@@ -93,6 +108,7 @@ Usage
     muSolid           0;      // [Pa s] solid viscosity of eq. (5)
     contactBodyForce  true;   // Sharma & Patankar contact body force
     nRigidCorrectors  1;      // rigid overwrite + re-projection passes
+    velocityReference block;  // U0 of Du/Dt: block (u_b^n) or mixture
     nReport           5;      // blocks reported in the log each step
     \endverbatim
 
@@ -104,6 +120,7 @@ Usage
         muSolid          | solid viscosity [Pa s] (*)           | no  | 0
         contactBodyForce | apply last contact force in the flow | no  | true
         nRigidCorrectors | rigid overwrite + pcorr passes (**)  | no  | 1
+        velocityReference| U0 of Du/Dt: block or mixture        | no  | block
         nReport          | blocks listed in the log per step    | no  | 5
     \endtable
 
@@ -166,6 +183,11 @@ class blockCoupling
 
         //- Rigid correction + re-projection passes per step
         label nRigidCorrectors_;
+
+        //- Reference of the velocity change: the blocks' own rigid velocity
+        //  (true, velocityReference block) or the rigid-corrected mixture
+        //  field Urigid (false, mixture)
+        bool blockReference_;
 
         label nReport_;
 
@@ -237,7 +259,7 @@ class blockCoupling
         //  torques about the empty axis
         void planar(vector& F, vector& T) const;
 
-        //- Per block: mass-weighted mean of U - Urigid over its cells (dv)
+        //- Per block: mass-weighted mean of U - U0 over its cells (dv)
         //  and the discrete angular-velocity change about its discrete
         //  centre of mass (dw), reduced over processors
         void meanIncrement
@@ -353,7 +375,7 @@ public:
             void updateContactForce();
 
             //- Hydrodynamic forces from the flow step, set as the blocks'
-            //  external forces (step 2), with Du/Dt = (U - Urigid)/dt
+            //  external forces (step 2), with Du/Dt = (U - U0)/dt
             void setFlowForces
             (
                 const volVectorField& U,
@@ -362,7 +384,13 @@ public:
 
             //- Rigid-body velocity in covered cells (step 5); keeps the
             //  result as Urigid, the U0 of the next force evaluation
-            void correctVelocity(volVectorField& U);
+            //  (velocityReference block: mass-weighted blend, with the
+            //  updated mixture density rho; mixture: volume-weighted)
+            void correctVelocity
+            (
+                volVectorField& U,
+                const volScalarField& rho
+            );
 
             //- Add the mean change of U since the last rigid correction
             //  (a re-projection's impulse on the solid) to the blocks'
