@@ -109,8 +109,9 @@ def main(work, machine):
         tot = (r['flow'] or 0) + (r['coupling'] or 0) + (r['DEM'] or 0)
         split = ('%.0f : %.0f : %.0f %%' % tuple(100*r[k]/tot for k in
                  ('flow', 'coupling', 'DEM')) if tot > 0 else '-')
-        err = '%+.2f' % (100*r['err']) if r['err'] is not None else \
-            'failed (exit %d)' % r['rc'] if r['rc'] else 'no window'
+        err = ('%+.2f' % (100*r['err']) if r['err'] is not None else
+               'stopped (killed)' if r['rc'] in (130, 137, 143) else
+               'failed (exit %d)' % r['rc'] if r['rc'] else 'no window')
         table.append([r['variant'], r['res'], r['cells'], r['steps'],
                       '%.1f' % r['wall'], bt.fmt(r['cpu']), bt.fmt(us),
                       split, bt.fmt(r['vt'], 4), err])
