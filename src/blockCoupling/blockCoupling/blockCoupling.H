@@ -40,7 +40,7 @@ Description
     sum_c rho_b phi (1 - phi)(u_b - U_l,c) V_c into the liquid of the partly
     covered cells without the block paying for it: the liquid next to the
     surface is dragged along for free and the drag is too low (settling
-    disk at d/8: 0.657 u_ref against 0.598 with block, reference 0.570).
+    disk at d/8: 0.657 u_ref against 0.605 with block, reference 0.570).
     Both keep the pressure impulse of the solver's re-projection on the
     solid in the next force (it is part of U - U0). The DEM
     adds m_b g, which cancels the -m_b g in F_ext exactly, so the block's
