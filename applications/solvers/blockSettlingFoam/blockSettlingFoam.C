@@ -25,8 +25,8 @@ Description
        DEM's external forces;
     3. DEM advance over dt (sub-steps, contacts, gravity);
     4. solid fraction alpha.solid from the new element positions, rho, mu;
-    5. rigid-body velocity in the covered cells (eq. 16), the face fluxes
-       updated by its interpolated change, and re-projection (pcorr), before
+    5. rigid-body velocity in the covered cells (eq. 16), phi = flux(U) and
+       re-projection (pcorr), before
        the time index advances (skipped when no block covers a cell); the
        pressure impulse of the re-projection on the solid becomes part of
        the next step's hydrodynamic force, so that momentum is conserved.

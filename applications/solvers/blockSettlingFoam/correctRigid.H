@@ -3,8 +3,7 @@
 //
 //     U    = sum_b phi_b u_b + (1 - alpha.solid) U      (coupling, kept as
 //                                                        the rigid field)
-//     phi += flux(U - U_flow)  (the interpolated change; the flow step's
-//                               fluxes stay where U did not change)
+//     phi  = flux(U)
 //     lapl(dt/rho_f, pcorr) = div(phi)
 //     phi -= (dt/rho_f) snGrad(pcorr) |Sf|,   U -= reconstruct(same)
 //

@@ -1,14 +1,12 @@
 // One rigid overwrite (eq. 16) and flux re-projection (pcorr), see
 // correctRigid.H
 {
-    // The overwrite changes U in the covered cells only: the face fluxes
-    // take the interpolated change, the flow step's (Rhie-Chow) fluxes stay
-    // elsewhere
-    const volVectorField Uflow("Uflow", U);
-
     coupling.correctVelocity(U, rho);
 
-    phi += fvc::flux(U - Uflow);
+    // (phi += flux(U - U_flow), keeping the flow step's fluxes away from
+    // the blocks, was measured: settling disk d/8 0.6545 instead of 0.6570,
+    // but the leaf motion of singleBlockSettling lost its tilt reversals)
+    phi = fvc::flux(U);
 
     volScalarField pcorr
     (
