@@ -21,7 +21,8 @@ void clumpDEM::cellList::build
         hi.setZero();
     }
 
-    double h = minSize;
+    // (no elements, or only zero radii: any positive cell size will do)
+    double h = minSize > 0 ? minSize : 1.0;
     const long long maxCells = 2LL*np + 64;
     for (;;)
     {

@@ -568,8 +568,22 @@ void Foam::blockBuilder::generate
         d.getOrDefault<label>("maxAttempts", 1000*max(number, label(1)));
     const vector v = d.getOrDefault<vector>("velocity", Zero);
 
-    const word angleWord = d.getOrDefault<word>("angle", word::null);
-    const bool randomAngle = (angleWord == "random");
+    // angle: the word random, or a number [deg] (read by readOrientation)
+    bool randomAngle = false;
+    if (d.found("angle"))
+    {
+        ITstream& is = d.lookup("angle");
+        const token t(is);
+        is.rewind();
+        randomAngle = (t.isWord() && t.wordToken() == "random");
+        if (t.isWord() && !randomAngle)
+        {
+            FatalIOErrorInFunction(d)
+                << "generate: angle " << t.wordToken()
+                << " is neither random nor a number [deg]"
+                << exit(FatalIOError);
+        }
+    }
     clumpDEM::quaternion q0 = clumpDEM::quaternion::Identity();
     if (!randomAngle)
     {
@@ -716,9 +730,18 @@ void Foam::blockBuilder::build
 
     if (w.nBlocks() == 0)
     {
-        FatalIOErrorInFunction(dict_)
-            << "no blocks: give a blocks list and/or a generate dictionary"
-            << exit(FatalIOError);
+        // An explicit empty list (blocks ();) is a flow without blocks, e.g.
+        // to compare with pisoFoam; a dictionary with neither entry is an
+        // input error
+        if (!dict_.found("blocks") || dict_.found("generate"))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "no blocks: give a blocks list and/or a generate"
+                << " dictionary (blocks (); for a run without blocks)"
+                << exit(FatalIOError);
+        }
+        Info<< "blockBuilder: blocks () is empty: a flow without blocks"
+            << endl;
     }
 
     callDEM(dict_, "check of the initial blocks", [&]{ w.check(); });

@@ -92,7 +92,7 @@ Usage
             omega       (0 0 0);        // optional [rad/s]
             fixed       false;          // optional: never moves
         }
-    );
+    );                              // blocks (); alone: a flow without blocks
 
     generate                        // optional
     {

@@ -299,6 +299,43 @@ TEST(clumpDEMFoamBuilder, generatorNoOverlapInsideReproducible)
 }
 
 
+TEST(clumpDEMFoamBuilder, generatorFixedAngleAndEmptySystem)
+{
+    // angle as a number [deg]: every generated block has that orientation
+    built a = build2D
+    (
+        "generate { shape plate4; material concrete; number 5;"
+        " boxMin (0.05 0.05 0); boxMax (0.95 0.95 0); seed 3; angle 30; }"
+    );
+    ASSERT_EQ(a.w->nBlocks(), 5);
+    for (int i = 0; i < a.w->nBlocks(); ++i)
+    {
+        const clumpDEM::quaternion& q = a.w->blockAt(i).q;
+        EXPECT_NEAR(2*std::atan2(q.z(), q.w()), 30*M_PI/180, 1e-12) << i;
+    }
+    built z = build2D
+    (
+        "generate { shape plate4; material concrete; number 2;"
+        " boxMin (0.05 0.05 0); boxMax (0.95 0.95 0); angle 0; }"
+    );
+    EXPECT_NEAR(z.w->blockAt(1).q.w(), 1, 1e-15);
+
+    // A word other than random is an error naming the entry
+    const std::string err = errorOf
+    (
+        "generate { shape plate4; material concrete; number 2;"
+        " boxMin (0.05 0.05 0); boxMax (0.95 0.95 0); angle sideways; }"
+    );
+    EXPECT_NE(err.find("angle sideways"), std::string::npos) << err;
+
+    // blocks (); alone: a system without blocks (a flow without blocks)
+    built e = build2D("blocks ();");
+    EXPECT_EQ(e.w->nBlocks(), 0);
+    e.w->advance(1e-3);
+    EXPECT_EQ(e.w->nBlocks(), 0);
+}
+
+
 TEST(clumpDEMFoamBuilder, generator3DRandomRotations)
 {
     const std::string text = std::string(base2D) +
