@@ -144,5 +144,38 @@ forAll(p_rgh.boundaryField(), patchi)
     }
 }
 
+// The flux-correction potential itself, kept from step to step as the
+// initial guess of the next re-projection (the blocks move by a fraction of
+// a cell per step, so it changes little) and written with the fields, so
+// that a restart starts its first re-projection from the same guess
+IOobject pcorrHeader
+(
+    "pcorr",
+    runTime.timeName(),
+    mesh,
+    IOobject::MUST_READ,
+    IOobject::AUTO_WRITE
+);
+autoPtr<volScalarField> pcorrPtr;
+if (pcorrHeader.typeHeaderOk<volScalarField>(true))
+{
+    pcorrPtr.reset(new volScalarField(pcorrHeader, mesh));
+}
+else
+{
+    pcorrHeader.readOpt() = IOobject::NO_READ;
+    pcorrPtr.reset
+    (
+        new volScalarField
+        (
+            pcorrHeader,
+            mesh,
+            dimensionedScalar(p_rgh.dimensions(), Zero),
+            pcorrTypes
+        )
+    );
+}
+volScalarField& pcorr = pcorrPtr();
+
 
 #include "createFvOptions.H"

@@ -8,21 +8,6 @@
     // but the leaf motion of singleBlockSettling lost its tilt reversals)
     phi = fvc::flux(U);
 
-    volScalarField pcorr
-    (
-        IOobject
-        (
-            "pcorr",
-            runTime.timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
-        mesh,
-        dimensionedScalar(p_rgh.dimensions(), Zero),
-        pcorrTypes
-    );
-
     const surfaceScalarField rAUc
     (
         "rAUc",

@@ -244,7 +244,7 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
     nRigidCorrectors_(dict_.getOrDefault<label>("nRigidCorrectors", 1)),
     blockReference_
     (
-        dict_.getOrDefault<word>("velocityReference", "mixture") == "block"
+        dict_.getOrDefault<word>("velocityReference", "block") == "block"
     ),
     nReport_(dict_.getOrDefault<label>("nReport", 5)),
     alpha_
@@ -368,7 +368,7 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
             << exit(FatalIOError);
     }
     {
-        const word ref(dict_.getOrDefault<word>("velocityReference", "mixture"));
+        const word ref(dict_.getOrDefault<word>("velocityReference", "block"));
         if (ref != "block" && ref != "mixture")
         {
             FatalIOErrorInFunction(dict_)

@@ -30,14 +30,12 @@ Description
         F_ext = m_b P_b/M_b - Fc_b         (m_b: the DEM's geometric mass)
         T_ext = I_b (I_d^-1 L_b) - Tc_b    (I_b: the DEM's inertia, world)
     \endverbatim
-    U0_c is (velocityReference block) the block's own rigid
+    U0_c is (velocityReference block, the default) the block's own rigid
     velocity u_b^n(x_c) at the start of the step, so that the block's new
     velocity is the mass-weighted mean of the mixture velocity over its
     cells, v^(n+1) = <U>_b (Sharma & Patankar's projection). With
-    velocityReference mixture (the default, kept because the leaf motion of
-    tests/regression/singleBlockSettling moves out of its stored ranges with
-    block: period 15.1 against [19.9, 24.3], fall speed +7 %, not yet judged)
-    it is the rigid-corrected mixture field Urigid
+    velocityReference mixture (the default until 2026-12-16, kept for
+    comparison) it is the rigid-corrected mixture field Urigid
     (the blend phi u_b + (1 - phi) U of the partly covered cells): then
     v^(n+1) = v^n + <U - Urigid>_b, and every overwrite puts the momentum
     sum_c rho_b phi (1 - phi)(u_b - U_l,c) V_c into the liquid of the partly
@@ -111,7 +109,7 @@ Usage
     muSolid           0;      // [Pa s] solid viscosity of eq. (5)
     contactBodyForce  true;   // Sharma & Patankar contact body force
     nRigidCorrectors  1;      // rigid overwrite + re-projection passes
-    velocityReference mixture; // U0 of Du/Dt: block (u_b^n) or mixture
+    velocityReference block;  // U0 of Du/Dt: block (u_b^n) or mixture
     nReport           5;      // blocks reported in the log each step
     \endverbatim
 
@@ -123,7 +121,7 @@ Usage
         muSolid          | solid viscosity [Pa s] (*)           | no  | 0
         contactBodyForce | apply last contact force in the flow | no  | true
         nRigidCorrectors | rigid overwrite + pcorr passes (**)  | no  | 1
-        velocityReference| U0 of Du/Dt: block or mixture        | no  | mixture
+        velocityReference| U0 of Du/Dt: block or mixture        | no  | block
         nReport          | blocks listed in the log per step    | no  | 5
     \endtable
 
