@@ -21,7 +21,7 @@ if (piso.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct
+        faceReconstruct
         (
             (
                 coupling.contactForce()

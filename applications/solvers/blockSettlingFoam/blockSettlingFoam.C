@@ -50,6 +50,7 @@ Description
 #include "fvOptions.H"
 #include "blockSystem.H"
 #include "blockCoupling.H"
+#include "faceReconstruction.H"
 #include "cpuTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

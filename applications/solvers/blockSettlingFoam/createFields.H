@@ -178,4 +178,8 @@ else
 volScalarField& pcorr = pcorrPtr();
 
 
+// Face-to-cell reconstruction (fvc::reconstruct) with its per-cell inverse
+// tensor computed once: the mesh is fixed
+const faceReconstruction faceReconstruct(mesh);
+
 #include "createFvOptions.H"

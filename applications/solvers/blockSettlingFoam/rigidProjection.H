@@ -33,7 +33,7 @@
         {
             const surfaceScalarField dPhi(pcorrEqn.flux());
             phi -= dPhi;
-            U -= fvc::reconstruct(dPhi);
+            U -= faceReconstruct(dPhi);
             U.correctBoundaryConditions();
         }
     }

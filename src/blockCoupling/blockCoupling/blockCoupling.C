@@ -330,6 +330,7 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
         mesh,
         dimensionedScalar(dimForce/dimVolume, Zero)
     ),
+    contactActive_(true),
     Urigid_
     (
         IOobject
@@ -477,6 +478,33 @@ void Foam::blockCoupling::updateContactForce()
 {
     const clumpDEM::world& w = blocks_.world();
     const label nB = w.nBlocks();
+
+    // No contact force on any block (nothing touches, or the option is
+    // off): the body force is zero, skip the face-field work
+    bool anyContact = false;
+    if (contactBodyForce_)
+    {
+        for (label b = 0; b < nB && !anyContact; ++b)
+        {
+            const clumpDEM::world::block& B = w.blockAt(b);
+            anyContact =
+                B.mass > 0
+             && (B.fContact.squaredNorm() > 0 || B.tContact.squaredNorm() > 0);
+        }
+    }
+    // (the DEM state is the same on every processor; reduced to be sure,
+    // the face-field work below communicates)
+    reduce(anyContact, orOp<bool>());
+    if (!anyContact)
+    {
+        if (contactActive_)
+        {
+            fContactf_ = dimensionedScalar(fContactf_.dimensions(), Zero);
+            contactActive_ = false;
+        }
+        return;
+    }
+    contactActive_ = true;
 
     vectorField& rA = rhoSolidA_.primitiveFieldRef();
     scalarField& rAx = rhoSolidAx_.primitiveFieldRef();

@@ -231,6 +231,9 @@ class blockCoupling
         //- Normal component of the contact body force on the faces
         surfaceScalarField fContactf_;
 
+        //- Whether fContactf_ may be non-zero (false: it is zero)
+        bool contactActive_;
+
         //- Velocity after the last rigid correction, before re-projection
         //  (written, so that a restart continues the force evaluation)
         volVectorField Urigid_;
