@@ -148,34 +148,20 @@ forAll(p_rgh.boundaryField(), patchi)
 // initial guess of the next re-projection (the blocks move by a fraction of
 // a cell per step, so it changes little) and written with the fields, so
 // that a restart starts its first re-projection from the same guess
-IOobject pcorrHeader
+volScalarField pcorr
 (
-    "pcorr",
-    runTime.timeName(),
-    mesh,
-    IOobject::MUST_READ,
-    IOobject::AUTO_WRITE
-);
-autoPtr<volScalarField> pcorrPtr;
-if (pcorrHeader.typeHeaderOk<volScalarField>(true))
-{
-    pcorrPtr.reset(new volScalarField(pcorrHeader, mesh));
-}
-else
-{
-    pcorrHeader.readOpt() = IOobject::NO_READ;
-    pcorrPtr.reset
+    IOobject
     (
-        new volScalarField
-        (
-            pcorrHeader,
-            mesh,
-            dimensionedScalar(p_rgh.dimensions(), Zero),
-            pcorrTypes
-        )
-    );
-}
-volScalarField& pcorr = pcorrPtr();
+        "pcorr",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(p_rgh.dimensions(), Zero),
+    pcorrTypes
+);
 
 
 // Face-to-cell reconstruction (fvc::reconstruct) with its per-cell inverse

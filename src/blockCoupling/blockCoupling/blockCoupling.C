@@ -242,10 +242,7 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
     ),
     contactBodyForce_(dict_.getOrDefault<bool>("contactBodyForce", true)),
     nRigidCorrectors_(dict_.getOrDefault<label>("nRigidCorrectors", 1)),
-    blockReference_
-    (
-        dict_.getOrDefault<word>("velocityReference", "block") == "block"
-    ),
+    blockReference_(true),
     nReport_(dict_.getOrDefault<label>("nReport", 5)),
     alpha_
     (
@@ -377,6 +374,7 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
                 << dict_.objectPath() << " must be block or mixture"
                 << exit(FatalIOError);
         }
+        blockReference_ = (ref == "block");
     }
     if (nRigidCorrectors_ < 1)
     {

@@ -23,8 +23,8 @@ Description
 
 Usage
     \verbatim
-    const faceReconstruction reconstruct(mesh);     // once (createFields)
-    U = HbyA + rAU*reconstruct((phig - p_rghEqn.flux())/rAUf);
+    const faceReconstruction faceReconstruct(mesh);  // once (createFields)
+    U = HbyA + rAU*faceReconstruct((phig - p_rghEqn.flux())/rAUf);
     \endverbatim
 
 SourceFiles

@@ -732,8 +732,8 @@ void Foam::blockBuilder::build
     {
         // An explicit empty list (blocks ();) is a flow without blocks, e.g.
         // to compare with pisoFoam; a dictionary with neither entry is an
-        // input error
-        if (!dict_.found("blocks") || dict_.found("generate"))
+        // input error (generate places at least one block or fails)
+        if (!dict_.found("blocks"))
         {
             FatalIOErrorInFunction(dict_)
                 << "no blocks: give a blocks list and/or a generate"
