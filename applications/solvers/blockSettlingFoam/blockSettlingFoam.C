@@ -164,7 +164,12 @@ int main(int argc, char *argv[])
         Info<< "CPU time: flow = " << cpuFlow
             << " s, coupling = " << cpuCoupling
             << " s, DEM = " << cpuDEM
-            << " s (" << blocks.world().lastSubSteps() << " sub-steps);"
+            << " s (" << blocks.world().lastSubSteps() << " sub-steps";
+        if (blocks.world().config().sleepVelocity > 0)
+        {
+            Info<< ", " << blocks.world().nAsleep() << " blocks asleep";
+        }
+        Info<< ");"
             << " totals: flow = " << cpuFlowSum
             << " s, coupling = " << cpuCouplingSum
             << " s, DEM = " << cpuDEMSum << " s" << nl;

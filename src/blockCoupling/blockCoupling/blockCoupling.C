@@ -393,6 +393,9 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
     cells_.setSize(nB);
     phi_.setSize(nB);
     centroids_.setSize(nB);
+    coverX_.setSize(nB, Zero);
+    coverQ_.setSize(nB, FixedList<scalar, 4>(Zero));
+    coverValid_.setSize(nB, false);
     massDisc_.setSize(nB, 0);
     hMin_.setSize(nB, GREAT);
     Fflow_.setSize(nB, Zero);
@@ -432,30 +435,44 @@ void Foam::blockCoupling::update()
 
     for (label b = 0; b < nB; ++b)
     {
-        const std::vector<clumpDEM::element>& els = w.shapeOf(b).elements();
-        pointField centres(els.size());
-        scalarField radii(els.size());
-        forAll(centres, e)
+        const clumpDEM::world::block& B = w.blockAt(b);
+        const vector xb(foamVector(B.x));
+        const FixedList<scalar, 4> qb
+        ({B.q.w(), B.q.x(), B.q.y(), B.q.z()});
+
+        if (!coverValid_[b] || xb != coverX_[b] || qb != coverQ_[b])
         {
-            centres[e] = foamVector(w.elementCentre(b, e));
-            radii[e] = els[e].radius;
+            const std::vector<clumpDEM::element>& els =
+                w.shapeOf(b).elements();
+            pointField centres(els.size());
+            scalarField radii(els.size());
+            forAll(centres, e)
+            {
+                centres[e] = foamVector(w.elementCentre(b, e));
+                radii[e] = els[e].radius;
+            }
+
+            fraction_.cover(centres, radii, cells, frac, cents);
+
+            cells_[b] = cells;
+            phi_[b] = frac;
+            centroids_[b] = cents;
+            coverX_[b] = xb;
+            coverQ_[b] = qb;
+            coverValid_[b] = true;
         }
 
-        fraction_.cover(centres, radii, cells, frac, cents);
-
-        cells_[b] = cells;
-        phi_[b] = frac;
-        centroids_[b] = cents;
-
+        const labelList& bCells = cells_[b];
+        const scalarField& bFrac = phi_[b];
         const scalar rhob = density(b);
         scalar M = 0;
         scalar h = GREAT;
-        forAll(cells, i)
+        forAll(bCells, i)
         {
-            const label c = cells[i];
-            alpha[c] += frac[i];
-            rhoS[c] += rhob*frac[i];
-            M += rhob*frac[i]*V[c];
+            const label c = bCells[i];
+            alpha[c] += bFrac[i];
+            rhoS[c] += rhob*bFrac[i];
+            M += rhob*bFrac[i]*V[c];
             h = min(h, fraction_.cellSize(c));
         }
         massDisc_[b] = M;
@@ -693,7 +710,7 @@ void Foam::blockCoupling::absorbCorrection(const volVectorField& U)
     for (label b = 0; b < w.nBlocks(); ++b)
     {
         clumpDEM::world::block& B = w.blockAt(b);
-        if (massDisc_[b] > VSMALL && !B.fixed)
+        if (massDisc_[b] > VSMALL && !B.fixed && !B.asleep)
         {
             B.v += demVector(dv[b]);
             B.omega += demVector(dw[b]);

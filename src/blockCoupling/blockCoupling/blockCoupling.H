@@ -199,6 +199,13 @@ class blockCoupling
             List<scalarField> phi_;
             List<pointField> centroids_;
 
+            //- The pose (centre, quaternion w x y z) the covered cells were
+            //  computed for: a block that has not moved since (fixed, or
+            //  asleep) keeps them (coverValid_ false: not computed yet)
+            List<vector> coverX_;
+            List<FixedList<scalar, 4>> coverQ_;
+            boolList coverValid_;
+
 
         // Per block, reduced over processors
 
@@ -371,7 +378,8 @@ public:
         // Steps
 
             //- Covered cells, alpha.solid, rhoSolid from the blocks' current
-            //  positions (step 4)
+            //  positions (step 4); a block that has not moved keeps its
+            //  covered cells (the cost follows the moving blocks' cells)
             void update();
 
             //- Contact body force from the blocks' last contact forces

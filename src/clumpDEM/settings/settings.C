@@ -34,6 +34,9 @@ void clumpDEM::settings::validate() const
     {
         bad("neighbourSkin", neighbourSkin, "in (0, 2]");
     }
+    if (!(sleepVelocity >= 0)) bad("sleepVelocity", sleepVelocity, ">= 0");
+    if (sleepSteps < 1) bad("sleepSteps", sleepSteps, ">= 1");
+    if (!(wakeForce > 0 && wakeForce < 1)) bad("wakeForce", wakeForce, "in (0, 1)");
     if (nDim == 2 && gravity.z() != 0)
     {
         bad("gravity (z component)", gravity.z(), "0 in 2D");

@@ -16,11 +16,26 @@ Description
     | fixedStep          | > 0: user's sub-step (warned if above the stable step) | 0 |
     | overlapTolerance   | allowed initial overlap / smaller radius (check()) | 0.01 |
     | neighbourSkin      | neighbour-list skin / largest radius       | 0.2     |
+    | sleepVelocity      | > 0: a block slower than this (|v| and |omega| R) whose forces balance for sleepSteps advances sleeps; 0: never | 0 |
+    | sleepSteps         | advances a block must stay calm before it sleeps | 10 |
+    | wakeForce          | balance tolerance / the block's weight m|g| (also on the torque, over m|g| R) | 0.05 |
 
     youngsModulusScale: E is replaced by youngsModulusScale*E in E* and G*
     (Poisson ratio kept).  Contact times grow as scale^(-2/5) (Hertz) and the
     overlaps as scale^(-2/5); restitution and friction are unchanged.  Use it
     to cut the number of sub-steps, with overlaps kept well below the radii.
+
+    Sleeping: a block at rest whose load does not change need not be moved.
+    After each advance() a block is calm when |v| < sleepVelocity,
+    |omega| R < sleepVelocity (R its bounding radius) and its forces balance:
+    |F_contact + F_ext + m g| < wakeForce m |g| and
+    |T_contact + T_ext| < wakeForce m |g| R.  After sleepSteps calm advances
+    it sleeps: v and omega are set to zero and it is not moved, but its
+    contacts are evaluated as before, so that the others feel it unchanged.
+    A sleeping block wakes (and moves again from the next advance) as soon as
+    its forces stop balancing: a block lands on it, a neighbour leaves, the
+    flow's force on it changes.  Off by default (sleepVelocity 0); no
+    sleeping without gravity.
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMSettings_H
@@ -43,6 +58,9 @@ struct settings
     double fixedStep = 0;
     double overlapTolerance = 0.01;
     double neighbourSkin = 0.2;
+    double sleepVelocity = 0;
+    int sleepSteps = 10;
+    double wakeForce = 0.05;
 
     //- Throw inputError naming the entry if a value is out of range
     void validate() const;

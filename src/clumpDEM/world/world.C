@@ -536,6 +536,52 @@ void clumpDEM::world::advance(double dt)
     }
     time_ += dt;
     lastSubSteps_ = int(n);
+    updateSleep();
+}
+
+
+void clumpDEM::world::updateSleep()
+{
+    const double vs = settings_.sleepVelocity;
+    const double g = settings_.gravity.norm();
+    if (!(vs > 0) || !(g > 0)) return;
+
+    for (int b = 0; b < nBlocks(); ++b)
+    {
+        block& k = blocks_[b];
+        if (k.fixed) continue;
+        const double W = settings_.wakeForce*k.mass*g;
+        const double R = shapes_[k.shapeI].boundingRadius();
+        const vector F = k.fContact + k.fExt + k.mass*settings_.gravity;
+        const vector T = k.tContact + k.tExt;
+        const bool balanced = F.norm() < W && T.norm() < W*R;
+        if (k.asleep)
+        {
+            if (!balanced)
+            {
+                k.asleep = false;
+                k.calm = 0;
+                ++nWakes_;
+            }
+            continue;
+        }
+        const bool slow = k.v.norm() < vs && k.omega.norm()*R < vs;
+        k.calm = slow && balanced ? k.calm + 1 : 0;
+        if (k.calm >= settings_.sleepSteps)
+        {
+            k.asleep = true;
+            k.v.setZero();
+            k.omega.setZero();
+        }
+    }
+}
+
+
+int clumpDEM::world::nAsleep() const
+{
+    int n = 0;
+    for (const block& k : blocks_) n += k.asleep;
+    return n;
 }
 
 
@@ -545,7 +591,7 @@ void clumpDEM::world::kick(int b, double hh)
     block& k = blocks_[b];
     fSum_[b] += hh*force_[b];
     tSum_[b] += hh*torque_[b];
-    if (k.fixed) return;
+    if (k.fixed || k.asleep) return;
     const vector F = force_[b] + k.fExt + k.mass*settings_.gravity;
     const vector T = torque_[b] + k.tExt;
     k.v += (hh/k.mass)*F;
@@ -568,7 +614,7 @@ void clumpDEM::world::drift(int b, double h)
     // Free motion over h: translation, and rotation with the angular
     // momentum L held (3D: midpoint rotation, omega = I_w(q)^-1 L)
     block& k = blocks_[b];
-    if (k.fixed) return;
+    if (k.fixed || k.asleep) return;
     k.x += h*k.v;
     if (settings_.nDim == 2)
     {

@@ -95,6 +95,9 @@ public:
         vector fContact = vector::Zero(), tContact = vector::Zero(); // mean of the
                                     // last advance() (torque about x)
         bool fixed = false;         // does not move (keep v, omega zero)
+        bool asleep = false;        // at rest with balanced forces: not moved
+                                    // until they stop balancing (settings)
+        int calm = 0;               // consecutive calm advances (sleeping)
     };
 
     //- One contact of owner element i with element j (j >= 0) or wall -1 - j;
@@ -200,6 +203,9 @@ private:
     void kick(int b, double hh);
     void drift(int b, double h);
     void syncOrientation();
+    //- After an advance: put calm blocks to sleep, wake the unbalanced ones
+    void updateSleep();
+    long long nWakes_ = 0;
     tensor invInertiaWorld(int b, const quaternion& q) const;
 
 public:
@@ -264,6 +270,8 @@ public:
     int nContacts() const { return nActive_; }
     std::vector<contact> contacts() const;   // active contacts (copies)
     long long contactEvaluations() const { return nContactEvaluations_; }
+    int nAsleep() const;
+    long long nWakes() const { return nWakes_; }
     double kineticEnergy() const;
     double elasticEnergy() const;     // springs of the current contacts
     double potentialEnergy() const;   // -m g.x summed

@@ -70,7 +70,7 @@ void clumpDEM::world::write(std::ostream& os) const
 {
     const std::ios::fmtflags flags = os.flags();
     os << std::hexfloat;
-    os << "clumpDEMState 1\n"
+    os << "clumpDEMState 2\n"
        << "nDim " << settings_.nDim << " nBlocks " << nBlocks()
        << " nElements " << nElements() << " nWalls " << walls_.size() << '\n'
        << "time " << time_ << '\n'
@@ -80,7 +80,7 @@ void clumpDEM::world::write(std::ostream& os) const
     {
         const block& k = blocks_[b];
         os << "block " << b << ' ' << k.shapeI << ' ' << k.materialI << ' '
-           << int(k.fixed);
+           << int(k.fixed) << ' ' << int(k.asleep) << ' ' << k.calm;
         put(os, k.x);
         put(os, k.v);
         put(os, k.omega);
@@ -134,7 +134,9 @@ void clumpDEM::world::read(std::istream& is)
 {
     reader r{is};
     r.expect("clumpDEMState");
-    if (r.integer() != 1)
+    // Version 1: before sleeping (no asleep and calm entries)
+    const long long version = r.integer();
+    if (version != 1 && version != 2)
     {
         throw inputError("state: unknown clumpDEMState version");
     }
@@ -178,6 +180,8 @@ void clumpDEM::world::read(std::istream& is)
             );
         }
         k.fixed = r.integer() != 0;
+        k.asleep = version > 1 && r.integer() != 0;
+        k.calm = version > 1 ? int(r.integer()) : 0;
         k.x = r.vec();
         k.v = r.vec();
         k.omega = r.vec();

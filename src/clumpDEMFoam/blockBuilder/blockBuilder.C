@@ -91,6 +91,9 @@ clumpDEM::settings Foam::blockBuilder::readSettings
     s.fixedStep = d.getOrDefault<scalar>("fixedStep", 0);
     s.overlapTolerance =
         d.getOrDefault<scalar>("overlapTolerance", s.overlapTolerance);
+    s.sleepVelocity = d.getOrDefault<scalar>("sleepVelocity", s.sleepVelocity);
+    s.sleepSteps = d.getOrDefault<label>("sleepSteps", s.sleepSteps);
+    s.wakeForce = d.getOrDefault<scalar>("wakeForce", s.wakeForce);
 
     const std::vector<std::string> models(clumpDEM::contactModel::names());
     if (std::find(models.begin(), models.end(), s.contactModel) == models.end())

@@ -42,6 +42,10 @@ Usage
         fixedStep           0;      // optional: > 0 user's sub-step [s]
         overlapTolerance    0.02;   // optional: allowed initial overlap
                                     // / smaller radius
+        sleepVelocity       0.005;  // optional [m/s]: blocks at rest with
+                                    // balanced forces sleep (default 0: off)
+        sleepSteps          10;     // optional: calm steps before sleeping
+        wakeForce           0.05;   // optional: balance tolerance / weight
     }
 
     meshWalls                       // optional, see meshWalls.H

@@ -481,3 +481,108 @@ TEST(clumpDEMWorld, torqueFreeSymmetricTopPrecesses)
         Eigen::AngleAxisd(omega0.norm()*T, omega0.normalized())*vector::UnitX();
     EXPECT_GT((eWrong - eExact).norm(), 0.1);
 }
+
+
+TEST(clumpDEMWorld, sleepingBlocksStayPutAndWakeWhenLoaded)
+{
+    // Three squares resting on the floor fall asleep; a fourth dropped on
+    // the middle one wakes it when it lands, and all sleep again after;
+    // a sleeping block does not move at all, wakes when an external force
+    // (the flow's) unbalances it, and the sleeping state restarts exactly
+    settings s;
+    s.nDim = 2;
+    s.depth = 0.05;
+    s.sleepVelocity = 0.005;
+    s.sleepSteps = 5;
+    s.wakeForce = 0.05;
+    auto make = [&s]()
+    {
+        auto w = std::make_unique<world>(s);
+        w->addMaterial(makeMaterial(2400, 1e8, 0.2, 0.5, 0.2));
+        w->addShape(shape::named("square2x2", 0.01, 0, 0, "sq", 2, 0.05));
+        w->addWall({"floor", vector::Zero(), vector(0, 1, 0)});
+        for (int i = 0; i < 3; ++i)
+        {
+            w->addBlock(0, 0, vector(0.05*i, 0.0201, 0), identity(), vector::Zero(), vector::Zero());
+        }
+        w->addBlock(0, 0, vector(0.05, 0.3, 0), identity(), vector::Zero(), vector::Zero());
+        return w;
+    };
+    auto w = make();
+    const double dt = 1e-3;
+
+    // The base sleeps within 0.1 s; the falling block (unbalanced) never
+    // sleeps in flight, not even while it is slow at the start
+    int step = 0;
+    for (; step < 100; ++step) w->advance(dt);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(w->blockAt(i).asleep) << "base block " << i;
+    EXPECT_FALSE(w->blockAt(3).asleep);
+    EXPECT_EQ(w->nAsleep(), 3);
+    const vector x1 = w->blockAt(1).x;
+    const int nc = w->nContacts();
+    EXPECT_GE(nc, 6) << "two floor contacts per resting square";
+
+    // It stays put, bit for bit, with its contacts still counted
+    for (int k = 0; k < 50; ++k, ++step)
+    {
+        w->advance(dt);
+        ASSERT_EQ(w->blockAt(1).x, x1);
+        ASSERT_EQ(w->blockAt(1).v, vector::Zero());
+    }
+    EXPECT_EQ(w->nContacts(), nc);
+
+    // The falling block lands on the middle one (t = 0.25 s) and wakes it
+    bool woke = false;
+    for (; step < 400 && !woke; ++step)
+    {
+        w->advance(dt);
+        woke = !w->blockAt(1).asleep;
+    }
+    EXPECT_TRUE(woke) << "the middle block must wake when loaded";
+    EXPECT_GT(w->blockAt(3).fContact.norm(), 0) << "the dropped block has landed";
+    EXPECT_GE(w->nWakes(), 1);
+
+    // The stack settles and sleeps again; the middle block has carried the
+    // new load down (it moved: it was awake), and all forces balance
+    for (; step < 2000 && w->nAsleep() < 4; ++step) w->advance(dt);
+    EXPECT_EQ(w->nAsleep(), 4) << "all asleep again by t = " << step*dt;
+    EXPECT_NE(w->blockAt(1).x, x1);
+    const world::block& m = w->blockAt(1);
+    EXPECT_NEAR(m.fContact.y(), -m.mass*s.gravity.y(), 0.05*m.mass*9.81);
+
+    // Restart while asleep: the twin continues identically, through a wake
+    auto twin = make();
+    const long long wakes = w->nWakes();
+    const vector x0 = w->blockAt(0).x;
+    std::stringstream state;
+    w->write(state);
+    twin->read(state);
+    for (int k = 0; k < 30; ++k)
+    {
+        vector lift = vector::Zero();
+        if (k >= 10) lift = -0.2*w->blockAt(0).mass*s.gravity;
+        w->setExternal(0, lift, vector::Zero());
+        twin->setExternal(0, lift, vector::Zero());
+        w->advance(dt);
+        twin->advance(dt);
+        if (k == 9)
+        {
+            EXPECT_TRUE(w->blockAt(0).asleep);
+        }
+    }
+    // It woke, moved to the new balance (the floor carries 0.8 m g) and
+    // slept again
+    EXPECT_EQ(w->nWakes(), wakes + 1) << "an external force of 0.2 m g must wake it";
+    EXPECT_NE(w->blockAt(0).x, x0);
+    EXPECT_NEAR(w->blockAt(0).fContact.y(), 0.8*w->blockAt(0).mass*9.81, 0.05*w->blockAt(0).mass*9.81);
+    std::ostringstream sa, sb;
+    w->write(sa);
+    twin->write(sb);
+    EXPECT_EQ(sa.str(), sb.str());
+
+    // Off by default; a bad setting is refused naming the entry
+    EXPECT_EQ(settings().sleepVelocity, 0);
+    settings bad = s;
+    bad.wakeForce = 0;
+    EXPECT_NE(message([&]{ bad.validate(); }).find("wakeForce"), std::string::npos);
+}
