@@ -142,6 +142,15 @@ int main(int argc, char *argv[])
         coupling.update();
         rho = (1 - alphaSolid)*rhoLiquid + coupling.rhoSolid();
 
+        // p_rgh = p - rho g.h moves with the blocks: the pressure p is
+        // continuous, the hydrostatic jump rho g.h of p_rgh is where the
+        // solid now is. (Kept from the flow step, p_rgh would carry the jump
+        // of the old positions, and the next momentum predictor would feel
+        // a force (g.h) grad(rho_new - rho_old) that depends on where g.h
+        // is zero: the settling disk fell 10 % slower at d/16 with hRef at
+        // the bottom than with hRef at the release height.)
+        p_rgh = p - rho*gh;
+
         // 5. Rigid velocity and flux re-projection
         #include "correctRigid.H"
 
