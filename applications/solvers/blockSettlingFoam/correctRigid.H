@@ -1,11 +1,12 @@
 // Step 5: rigid-body velocity in the covered cells (eq. 16), then
 // re-projection of the face fluxes and of U so that continuity holds again:
 //
-//     U    = sum_b phi_b u_b + (1 - alpha.solid) U      (coupling, kept as
-//                                                        the rigid field)
-//     phi  = flux(U)
-//     lapl(dt/rho_f, pcorr) = div(phi)
-//     phi -= (dt/rho_f) snGrad(pcorr) |Sf|,   U -= reconstruct(same)
+//     U    = u_b in every covered cell, the block's velocity changed so that
+//            block + the liquid of its cells conserve momentum (coupling,
+//            partialCells rigid; kept as the rigid field Urigid)
+//     phi += flux(U - U_flow)                  (rigidFlux increment)
+//     lapl(dt/rho, pcorr) = div(phi)
+//     phi -= (dt/rho) snGrad(pcorr) |Sf|,   U -= reconstruct(same)
 //
 // The correction is the pressure impulse that makes the overwritten field
 // solenoidal. Its effect on the solid is not lost: the next step's

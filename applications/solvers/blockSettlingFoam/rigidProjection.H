@@ -1,12 +1,19 @@
 // One rigid overwrite (eq. 16) and flux re-projection (pcorr), see
 // correctRigid.H
 {
-    coupling.correctVelocity(U, rho);
-
-    // (phi += flux(U - U_flow), keeping the flow step's fluxes away from
-    // the blocks, was measured: settling disk d/8 0.6545 instead of 0.6570,
-    // but the leaf motion of singleBlockSettling lost its tilt reversals)
-    phi = fvc::flux(U);
+    if (coupling.fluxIncrement())
+    {
+        // The flow step's flux, changed by the flux of the overwrite's
+        // change (zero away from the blocks)
+        const volVectorField Uflow("Uflow", U);
+        coupling.correctVelocity(U, rho);
+        phi += fvc::flux(U - Uflow);
+    }
+    else
+    {
+        coupling.correctVelocity(U, rho);
+        phi = fvc::flux(U);
+    }
 
     const surfaceScalarField rAUc
     (

@@ -243,6 +243,8 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
     contactBodyForce_(dict_.getOrDefault<bool>("contactBodyForce", true)),
     nRigidCorrectors_(dict_.getOrDefault<label>("nRigidCorrectors", 1)),
     blockReference_(true),
+    fluxIncrement_(true),
+    rigidCells_(true),
     nReport_(dict_.getOrDefault<label>("nReport", 5)),
     alpha_
     (
@@ -375,6 +377,34 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
                 << exit(FatalIOError);
         }
         blockReference_ = (ref == "block");
+    }
+    {
+        const word f(dict_.getOrDefault<word>("rigidFlux", "increment"));
+        if (f != "increment" && f != "interpolate")
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry rigidFlux = " << f << " in "
+                << dict_.objectPath() << " must be increment or interpolate"
+                << exit(FatalIOError);
+        }
+        fluxIncrement_ = (f == "increment");
+    }
+    {
+        const word pc(dict_.getOrDefault<word>("partialCells", "rigid"));
+        if (pc != "rigid" && pc != "solidPart")
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry partialCells = " << pc << " in "
+                << dict_.objectPath() << " must be rigid or solidPart"
+                << exit(FatalIOError);
+        }
+        rigidCells_ = (pc == "rigid");
+        if (rigidCells_ && !blockReference_)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry partialCells rigid in " << dict_.objectPath()
+                << " needs velocityReference block" << exit(FatalIOError);
+        }
     }
     if (nRigidCorrectors_ < 1)
     {
@@ -734,6 +764,81 @@ bool Foam::blockCoupling::covered() const
 }
 
 
+void Foam::blockCoupling::carryLiquid
+(
+    const volVectorField& U,
+    const volScalarField& rho,
+    const scalarField& phiSum,
+    const vectorField& xLiquid
+)
+{
+    clumpDEM::world& w = blocks_.world();
+    const label nB = w.nBlocks();
+    const scalarField& V = mesh_.V();
+    const scalarField& rhoc = rho.primitiveField();
+    const scalarField& rhoS = rhoSolid_.primitiveField();
+
+    // Per block, over the liquid of its cells (mass E_c, the block's share
+    // phi_b/phiSum of the cell's liquid (rho_c - rhoSolid_c) V_c):
+    // [mass, first moment, inertia, momentum deficit Q, angular deficit K]
+    scalarField Me(nB, 0);
+    vectorField S(nB, Zero);
+    tensorField J(nB, Zero);
+    vectorField Q(nB, Zero);
+    vectorField K(nB, Zero);
+
+    for (label b = 0; b < nB; ++b)
+    {
+        const point xb = foamVector(w.blockAt(b).x);
+        const labelList& cells = cells_[b];
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            const scalar E =
+                max(rhoc[c] - rhoS[c], scalar(0))*V[c]
+               *phi_[b][i]/max(phiSum[c], VSMALL);
+            const vector r = inPlane(xLiquid[c] - xb);
+            const vector ub =
+                inPlane(foamVector(w.velocityAt(b, demVector(xLiquid[c]))));
+            const vector du = U[c] - ub;
+
+            Me[b] += E;
+            S[b] += E*r;
+            J[b] += E*(magSqr(r)*tensor::I - sqr(r));
+            Q[b] += E*du;
+            K[b] += E*(r ^ du);
+        }
+    }
+
+    reduce(Me, sumOp<scalarField>());
+    reduce(S, sumOp<vectorField>());
+    reduce(J, sumOp<tensorField>());
+    reduce(Q, sumOp<vectorField>());
+    reduce(K, sumOp<vectorField>());
+
+    for (label b = 0; b < nB; ++b)
+    {
+        clumpDEM::world::block& B = w.blockAt(b);
+        if (B.fixed || B.asleep || B.mass <= 0 || Me[b] <= VSMALL)
+        {
+            continue;
+        }
+
+        // (m + Me) dv + dw ^ S = Q,  S ^ dv + (I + J) dw = K
+        const scalar mt = B.mass + Me[b];
+        const tensor A =
+            inertiaWorld(b) + J[b]
+          - (magSqr(S[b])*tensor::I - sqr(S[b]))/mt;
+        vector dw = solveInertia(A, K[b] - (S[b] ^ Q[b])/mt);
+        vector dv = (Q[b] - (dw ^ S[b]))/mt;
+        planar(dv, dw);
+
+        B.v += demVector(dv);
+        B.omega += demVector(dw);
+    }
+}
+
+
 void Foam::blockCoupling::correctVelocity
 (
     volVectorField& U,
@@ -745,13 +850,51 @@ void Foam::blockCoupling::correctVelocity
 
     vectorField& Ui = U.primitiveFieldRef();
 
-    // Sums of phi_b u_b and of phi_b per cell (blocks may share cells),
-    // weighted by rho_b for the mass-weighted blend
+    // Sums of phi_b and phi_b x_c per cell (blocks may share cells)
     scalarField phiSum(mesh_.nCells(), Zero);
+    vectorField xLiquid(rigidCells_ ? mesh_.nCells() : 0, Zero);
+    DynamicList<label> touched;
+    for (label b = 0; b < nB; ++b)
+    {
+        const labelList& cells = cells_[b];
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            if (phiSum[c] == 0)
+            {
+                touched.append(c);
+            }
+            phiSum[c] += phi_[b][i];
+            if (rigidCells_)
+            {
+                xLiquid[c] += phi_[b][i]*centroids_[b][i];
+            }
+        }
+    }
+
+    if (rigidCells_)
+    {
+        // Centroid of the liquid part: C = alpha x_solid + (1 - alpha) x_l
+        const vectorField& C = mesh_.C();
+        for (const label c : touched)
+        {
+            const scalar l = 1 - phiSum[c];
+            xLiquid[c] = l > SMALL ? (C[c] - xLiquid[c])/l : C[c];
+        }
+
+        // (not at the start of a run: the blocks keep the velocities given
+        // in blockProperties, the liquid of their cells takes them)
+        if (mesh_.time().timeIndex() > mesh_.time().startTimeIndex())
+        {
+            carryLiquid(U, rho, phiSum, xLiquid);
+        }
+    }
+
+    // Sums of phi_b u_b, weighted by rho_b for the mass-weighted blend
+    // (rigid: uSum of the liquid, u_b at the liquid's centroid)
     vectorField uSum(mesh_.nCells(), Zero);
     scalarField phiSumRho(mesh_.nCells(), Zero);
     vectorField uSumRho(mesh_.nCells(), Zero);
-    DynamicList<label> touched;
 
     for (label b = 0; b < nB; ++b)
     {
@@ -761,12 +904,12 @@ void Foam::blockCoupling::correctVelocity
             const label c = cells[i];
             const vector ub =
                 inPlane(foamVector(w.velocityAt(b, demVector(centroids_[b][i]))));
-            if (phiSum[c] == 0)
-            {
-                touched.append(c);
-            }
-            phiSum[c] += phi_[b][i];
-            uSum[c] += phi_[b][i]*ub;
+            uSum[c] += phi_[b][i]*
+            (
+                rigidCells_
+              ? inPlane(foamVector(w.velocityAt(b, demVector(xLiquid[c]))))
+              : ub
+            );
             phiSumRho[c] += density(b)*phi_[b][i];
             uSumRho[c] += density(b)*phi_[b][i]*ub;
         }
@@ -778,7 +921,16 @@ void Foam::blockCoupling::correctVelocity
     {
         const scalar s = phiSum[c];
         const scalar a = min(s, scalar(1));
-        if (blockReference_)
+        if (rigidCells_)
+        {
+            // The whole cell moves with its blocks: the solid parts at their
+            // centroids, each block's share phi_b/phiSum of the liquid at the
+            // liquid's centroid (mass-weighted where blocks share the cell)
+            const scalar rhoL =
+                max(rhoc[c] - rhoSolid_.primitiveField()[c], scalar(0));
+            Ui[c] = (uSumRho[c] + rhoL*uSum[c]/s)/(phiSumRho[c] + rhoL);
+        }
+        else if (blockReference_)
         {
             // Mass-weighted: the solid part of the cell takes the rigid
             // velocity, the liquid part keeps U (momentum of the cell

@@ -77,15 +77,44 @@ Description
     rho_b a_b = -(rho_b - rho_l) g and the first term cancels the solver's
     -(g & C_f) snGrad(rho) face by face, up to that gradient.
 
-    Rigid-body velocity (eq. 16) after the DEM step, with velocityReference
-    block mass-weighted (the solid part of the cell takes the rigid velocity,
-    the liquid part keeps U, so that with v = <U>_b the overwrite conserves
-    momentum exactly), with mixture volume-weighted as printed:
+    Rigid-body velocity (eq. 16) after the DEM step. With partialCells
+    rigid (the default) every covered cell, partly covered or not, takes
+    its blocks' rigid velocity, and each block carries the momentum of the
+    liquid of its cells: its share E_c = (rho_c - rhoSolid_c) V_c
+    phi_b,c/sum_b phi_b,c of each cell's liquid is set to u_b at the
+    liquid's centroid x_l (from the cell centre and the covered parts'
+    centroids x_c), and the block's velocity and angular velocity change by
+    dv, dw such that the momentum and angular momentum of block plus that
+    liquid are conserved:
+    \verbatim
+        (m_b + Me) dv + dw ^ S         = Q,    Me = sum E_c,  S = sum E_c r
+        S ^ dv + (I_b + J) dw          = K,    J  = sum E_c (|r|^2 I - r r)
+        Q = sum E_c (U_c - u_b(x_l)),  K = sum E_c r ^ (U_c - u_b(x_l))
+        U_c = (sum_b rho_b phi_b,c u_b(x_c) + rho_l,c sum_b (phi_b,c/
+              sum_b phi_b,c) u_b(x_l)) / rho_c,    rho_l,c = rho_c - rhoSolid_c
+    \endverbatim
+    (r = x_l - x_b; the cell's momentum is then that of the rigid motion of
+    its solid and its liquid). With partialCells solidPart (the default until
+    2026-12-16) only the solid part of a partly covered cell takes the
+    rigid velocity (velocityReference block: mass-weighted, the liquid part
+    keeps U, which conserves momentum with v = <U>_b; mixture: volume
+    weighted as printed in the paper):
     \verbatim
         block:   U_c = sum_b (rho_b phi_b,c/rho_c) u_b(x_c)
                      + (1 - sum_b rho_b phi_b,c/rho_c) U_c
         mixture: U_c = sum_b phi_b,c u_b(x_c) + (1 - alpha.solid_c) U_c
     \endverbatim
+    Why rigid: with solidPart the liquid of a partly covered cell is pulled
+    towards u_b by the fraction phi per step while the viscous flux pulls
+    it back at the rate nu/h^2, so where the no-slip surface effectively
+    sits depends on the diffusion number nu dt/h^2 (= maxBlockCourant/Re_h
+    for a block-limited step), which grows as the mesh is refined at a fixed
+    Courant number: the settling disk fell too fast by 6.3, 5.0, 3.8 % at
+    d/8, 16, 32 and by 4.6 and 3.3 % at d/8 with 2 and 4 times smaller
+    steps. A rigid cell puts that surface at its centre, whatever the step:
+    between the cells of a block's edge it is on average where the geometry
+    is (tutorials/validation/settlingDisk/README.md has the measurements).
+
     (the solver then re-projects the face fluxes, see blockSettlingFoam).
 
     Time-step limit from the blocks: a block (speed |v| + |omega| R) moves at
@@ -110,6 +139,8 @@ Usage
     contactBodyForce  true;   // Sharma & Patankar contact body force
     nRigidCorrectors  1;      // rigid overwrite + re-projection passes
     velocityReference block;  // U0 of Du/Dt: block (u_b^n) or mixture
+    rigidFlux         increment; // phi after the overwrite (***)
+    partialCells      rigid;  // rigid or solidPart, see above
     nReport           5;      // blocks reported in the log each step
     \endverbatim
 
@@ -122,6 +153,8 @@ Usage
         contactBodyForce | apply last contact force in the flow | no  | true
         nRigidCorrectors | rigid overwrite + pcorr passes (**)  | no  | 1
         velocityReference| U0 of Du/Dt: block or mixture        | no  | block
+        rigidFlux        | increment or interpolate (***)       | no  | increment
+        partialCells     | rigid or solidPart (see above)       | no  | rigid
         nReport          | blocks listed in the log per step    | no  | 5
     \endtable
 
@@ -134,6 +167,15 @@ Usage
     (**) Passes after the first add the re-projection's impulse on the
     solid to the blocks' velocities (absorbCorrection) before the next
     overwrite, see blockSettlingFoam's correctRigid.H.
+
+    (***) The face fluxes that the re-projection (pcorr) makes solenoidal
+    after the overwrite. increment: phi + flux(U_rigid - U_flow), the flow
+    step's conservative flux (with its pressure-weighted interpolation)
+    changed only on the faces of the overwritten cells. interpolate:
+    flux(U_rigid) on every face, which replaces the flow step's flux by the
+    linear interpolate of U everywhere, each step (the default until
+    2026-12-16; see tutorials/validation/settlingDisk/README.md for what
+    each gives).
 
 SourceFiles
     blockCoupling.C
@@ -189,6 +231,17 @@ class blockCoupling
         //  (true, velocityReference block) or the rigid-corrected mixture
         //  field Urigid (false, mixture)
         bool blockReference_;
+
+        //- Face fluxes after the rigid overwrite: the flow step's flux plus
+        //  the flux of the overwrite's change (true, rigidFlux increment)
+        //  or the interpolated overwritten U (false, interpolate)
+        bool fluxIncrement_;
+
+        //- Partly covered cells in the rigid overwrite: the whole cell
+        //  takes the block's velocity and the block carries the momentum
+        //  of its liquid (true, partialCells rigid), or only the solid part
+        //  does and the liquid part keeps U (false, solidPart)
+        bool rigidCells_;
 
         label nReport_;
 
@@ -279,6 +332,20 @@ class blockCoupling
             vectorField& dv,
             vectorField& dw
         ) const;
+
+        //- partialCells rigid: add to each free block's velocity and
+        //  angular velocity the change that conserves the momentum and
+        //  angular momentum of the block and of the liquid of its covered
+        //  cells, when that liquid takes the block's rigid velocity
+        //  (phiSum: the covered fraction of each cell summed over blocks;
+        //  xLiquid: the centroid of each covered cell's liquid part)
+        void carryLiquid
+        (
+            const volVectorField& U,
+            const volScalarField& rho,
+            const scalarField& phiSum,
+            const vectorField& xLiquid
+        );
 
         //- Element resolution checks (warning < 2 cells, error < 1 cell)
         void checkResolution() const;
@@ -417,6 +484,13 @@ public:
             label nRigidCorrectors() const
             {
                 return nRigidCorrectors_;
+            }
+
+            //- True if the face fluxes after the rigid overwrite are the
+            //  flow step's plus the flux of the change (rigidFlux increment)
+            bool fluxIncrement() const
+            {
+                return fluxIncrement_;
             }
 
             //- The last rigid-corrected velocity
