@@ -27,6 +27,27 @@ namespace
     {
         return clumpDEM::vector(v.x(), v.y(), v.z());
     }
+
+    //- A two-way word entry of dict (default: first): true for first,
+    //  false for second, a FatalIOError naming the entry for anything else
+    bool readChoice
+    (
+        const Foam::IOdictionary& dict,
+        const Foam::word& key,
+        const Foam::word& first,
+        const Foam::word& second
+    )
+    {
+        const Foam::word v(dict.getOrDefault<Foam::word>(key, first));
+        if (v != first && v != second)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry " << key << " = " << v << " in "
+                << dict.objectPath() << " must be " << first << " or "
+                << second << Foam::exit(Foam::FatalIOError);
+        }
+        return v == first;
+    }
 }
 
 
@@ -242,9 +263,12 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
     ),
     contactBodyForce_(dict_.getOrDefault<bool>("contactBodyForce", true)),
     nRigidCorrectors_(dict_.getOrDefault<label>("nRigidCorrectors", 1)),
-    blockReference_(true),
-    fluxIncrement_(true),
-    rigidCells_(true),
+    blockReference_
+    (
+        readChoice(dict_, "velocityReference", "block", "mixture")
+    ),
+    fluxIncrement_(readChoice(dict_, "rigidFlux", "increment", "interpolate")),
+    rigidCells_(readChoice(dict_, "partialCells", "rigid", "solidPart")),
     nReport_(dict_.getOrDefault<label>("nReport", 5)),
     alpha_
     (
@@ -367,44 +391,11 @@ Foam::blockCoupling::blockCoupling(const fvMesh& mesh, blockSystem& blocks)
             << dict_.objectPath() << " must be positive"
             << exit(FatalIOError);
     }
+    if (rigidCells_ && !blockReference_)
     {
-        const word ref(dict_.getOrDefault<word>("velocityReference", "block"));
-        if (ref != "block" && ref != "mixture")
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Entry velocityReference = " << ref << " in "
-                << dict_.objectPath() << " must be block or mixture"
-                << exit(FatalIOError);
-        }
-        blockReference_ = (ref == "block");
-    }
-    {
-        const word f(dict_.getOrDefault<word>("rigidFlux", "increment"));
-        if (f != "increment" && f != "interpolate")
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Entry rigidFlux = " << f << " in "
-                << dict_.objectPath() << " must be increment or interpolate"
-                << exit(FatalIOError);
-        }
-        fluxIncrement_ = (f == "increment");
-    }
-    {
-        const word pc(dict_.getOrDefault<word>("partialCells", "rigid"));
-        if (pc != "rigid" && pc != "solidPart")
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Entry partialCells = " << pc << " in "
-                << dict_.objectPath() << " must be rigid or solidPart"
-                << exit(FatalIOError);
-        }
-        rigidCells_ = (pc == "rigid");
-        if (rigidCells_ && !blockReference_)
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Entry partialCells rigid in " << dict_.objectPath()
-                << " needs velocityReference block" << exit(FatalIOError);
-        }
+        FatalIOErrorInFunction(dict_)
+            << "Entry partialCells rigid in " << dict_.objectPath()
+            << " needs velocityReference block" << exit(FatalIOError);
     }
     if (nRigidCorrectors_ < 1)
     {
