@@ -34,6 +34,7 @@ void clumpDEM::settings::validate() const
     {
         bad("neighbourSkin", neighbourSkin, "in (0, 2]");
     }
+    if (!(contactMargin >= 0)) bad("contactMargin", contactMargin, ">= 0");
     if (!(sleepVelocity >= 0)) bad("sleepVelocity", sleepVelocity, ">= 0");
     if (sleepSteps < 1) bad("sleepSteps", sleepSteps, ">= 1");
     if (!(wakeForce > 0 && wakeForce < 1)) bad("wakeForce", wakeForce, "in (0, 1)");

@@ -16,6 +16,7 @@ Description
     | fixedStep          | > 0: user's sub-step (warned if above the stable step) | 0 |
     | overlapTolerance   | allowed initial overlap / smaller radius (check()) | 0.01 |
     | neighbourSkin      | neighbour-list skin / largest radius       | 0.2     |
+    | contactMargin      | gap [m] at which a contact starts (roughness height, or the liquid film a flow mesh cannot resolve) | 0 |
     | sleepVelocity      | > 0: a block slower than this (|v| and |omega| R) whose forces balance for sleepSteps advances sleeps; 0: never | 0 |
     | sleepSteps         | advances a block must stay calm before it sleeps | 10 |
     | wakeForce          | balance tolerance / the block's weight m|g| (also on the torque, over m|g| R) | 0.05 |
@@ -36,6 +37,15 @@ Description
     its forces stop balancing: a block lands on it, a neighbour leaves, the
     flow's force on it changes.  Off by default (sleepVelocity 0); no
     sleeping without gravity.
+
+    Contact margin: two elements (or an element and a wall) are in contact
+    when the gap between their surfaces is below contactMargin, with the
+    overlap delta = contactMargin - gap in the contact law: the surfaces
+    carry a roughness layer of that height.  A resolved flow cannot drain
+    the liquid film under a block once the gap is below about a cell, so
+    without a margin a landed block can glide on that film with its
+    friction not acting.  It must be below the smallest element radius
+    (world::check()).  Initial-overlap checks use the bare radii.
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMSettings_H
@@ -58,6 +68,7 @@ struct settings
     double fixedStep = 0;
     double overlapTolerance = 0.01;
     double neighbourSkin = 0.2;
+    double contactMargin = 0;
     double sleepVelocity = 0;
     int sleepSteps = 10;
     double wakeForce = 0.05;

@@ -295,6 +295,22 @@ void clumpDEM::world::updateExtremes()
 void clumpDEM::world::check() const
 {
     const double tol = settings_.overlapTolerance;
+    for (int i = 0; i < nElements(); ++i)
+    {
+        if (settings_.contactMargin >= elRadius_[i])
+        {
+            const int b = elBlock_[i];
+            throw inputError
+            (
+                "settings: entry contactMargin = "
+              + std::to_string(settings_.contactMargin)
+              + " must be below the smallest element radius (block "
+              + std::to_string(b) + " element "
+              + std::to_string(i - blockStart_[b]) + ", radius "
+              + std::to_string(elRadius_[i]) + ")"
+            );
+        }
+    }
     // Elements against walls
     for (int i = 0; i < nElements(); ++i)
     {

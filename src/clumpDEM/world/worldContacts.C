@@ -101,10 +101,14 @@ void clumpDEM::world::buildNeighbours()
     const int nEl = nElements();
     const bool twoD = settings_.nDim == 2;
     const double skin = settings_.neighbourSkin*maxRadius_;
+    // Contacts start at a gap of m (settings.contactMargin): a wall contact
+    // at ri + m from the plane, a pair at ri + rj + m apart (each element's
+    // contact point half the margin out)
+    const double m = settings_.contactMargin;
 
     if (!gathered_) gatherActive();
     gathered_ = false;
-    cells_.build(elPos_, 2*maxRadius_ + skin, settings_.nDim);
+    cells_.build(elPos_, 2*maxRadius_ + m + skin, settings_.nDim);
     const std::vector<int>& items = cells_.items();
     sPos_.resize(nEl);
     sRad_.resize(nEl);
@@ -141,9 +145,9 @@ void clumpDEM::world::buildNeighbours()
             for (int w = 0; w < nw; ++w)
             {
                 const wall& wl = walls_[w];
-                if ((pi - wl.point).dot(wl.normal) < ri + skin)
+                if ((pi - wl.point).dot(wl.normal) < ri + m + skin)
                 {
-                    add(i, -1 - w, bi, -1, ri, ri);
+                    add(i, -1 - w, bi, -1, ri + m, ri + m);
                 }
             }
         }
@@ -163,10 +167,10 @@ void clumpDEM::world::buildNeighbours()
             {
                 const int sb = sBlock_[s];
                 if (sb == bi || (fixedI && sb < 0) || sb == -1 - bi) continue;
-                const double rs = ri + sRad_[s];
+                const double rs = ri + sRad_[s] + m;
                 const double rc = rs + skin;
                 if ((sPos_[s] - pi).squaredNorm() >= rc*rc) continue;
-                add(i, items[s], bi, sb < 0 ? -1 - sb : sb, ri, rs);
+                add(i, items[s], bi, sb < 0 ? -1 - sb : sb, ri + 0.5*m, rs);
             }
         }
     }

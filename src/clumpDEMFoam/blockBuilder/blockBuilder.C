@@ -91,6 +91,7 @@ clumpDEM::settings Foam::blockBuilder::readSettings
     s.fixedStep = d.getOrDefault<scalar>("fixedStep", 0);
     s.overlapTolerance =
         d.getOrDefault<scalar>("overlapTolerance", s.overlapTolerance);
+    s.contactMargin = d.getOrDefault<scalar>("contactMargin", s.contactMargin);
     s.sleepVelocity = d.getOrDefault<scalar>("sleepVelocity", s.sleepVelocity);
     s.sleepSteps = d.getOrDefault<label>("sleepSteps", s.sleepSteps);
     s.wakeForce = d.getOrDefault<scalar>("wakeForce", s.wakeForce);
@@ -370,7 +371,8 @@ std::string Foam::blockBuilder::placementError
     const clumpDEM::vector& x,
     const clumpDEM::quaternion& q,
     const polyMesh* mesh,
-    const scalar tol
+    const scalar tol,
+    const scalar gap
 ) const
 {
     const std::vector<clumpDEM::element>& els = s.elements();
@@ -401,13 +403,13 @@ std::string Foam::blockBuilder::placementError
         for (const clumpDEM::wall& wl : walls_)
         {
             const double dist = wl.normal.dot(centres[i] - wl.point);
-            if (dist < els[i].radius*(1 - tol - 1e-12))
+            if (dist < els[i].radius*(1 - tol - 1e-12) + gap)
             {
                 msg << "element " << i << " (centre " << str(centres[i])
                     << ", radius " << els[i].radius << ") is outside wall "
                     << wl.name << " (point " << str(wl.point) << ", normal "
                     << str(wl.normal) << "): distance " << dist
-                    << " < radius";
+                    << " < radius" << (gap > 0 ? " + contactMargin" : "");
                 return msg.str();
             }
         }
@@ -418,7 +420,11 @@ std::string Foam::blockBuilder::placementError
     {
         const clumpDEM::shape& sb = w.shapeOf(b);
         const clumpDEM::vector& xb = w.blockAt(b).x;
-        if ((xb - x).norm() >= s.boundingRadius() + sb.boundingRadius())
+        if
+        (
+            (xb - x).norm()
+         >= s.boundingRadius() + sb.boundingRadius() + gap
+        )
         {
             continue;
         }
@@ -428,7 +434,7 @@ std::string Foam::blockBuilder::placementError
             {
                 const clumpDEM::vector cb = w.elementCentre(b, e);
                 const double rb = sb.elements()[e].radius;
-                const double rSum = els[i].radius + rb;
+                const double rSum = els[i].radius + rb + gap;
                 const double dist = (cb - centres[i]).norm();
                 if (dist < rSum - (tol*min(els[i].radius, rb) + 1e-12*rSum))
                 {
@@ -436,7 +442,8 @@ std::string Foam::blockBuilder::placementError
                         << i << " (centre " << str(centres[i]) << ") and "
                         << "element " << e << " of " << blockNames_[b]
                         << " (centre " << str(cb) << ") are " << dist
-                        << " apart, less than the sum of radii " << rSum;
+                        << " apart, less than the sum of radii"
+                        << (gap > 0 ? " + contactMargin " : " ") << rSum;
                     return msg.str();
                 }
             }
@@ -659,7 +666,10 @@ void Foam::blockBuilder::generate
             );
         }
 
-        lastError = placementError(w, s, toDEM(x), q, mesh, 0);
+        lastError = placementError
+        (
+            w, s, toDEM(x), q, mesh, 0, w.config().contactMargin
+        );
         if (!lastError.empty())
         {
             continue;

@@ -42,6 +42,8 @@ Usage
         fixedStep           0;      // optional: > 0 user's sub-step [s]
         overlapTolerance    0.02;   // optional: allowed initial overlap
                                     // / smaller radius
+        contactMargin       0;      // optional [m]: contacts start at this
+                                    // gap (roughness; about a flow cell)
         sleepVelocity       0.005;  // optional [m/s]: blocks at rest with
                                     // balanced forces sleep (default 0: off)
         sleepSteps          10;     // optional: calm steps before sleeping
@@ -191,7 +193,10 @@ class blockBuilder
         clumpDEM::quaternion readOrientation(const dictionary& d) const;
 
         //- Placement problem of a candidate block, empty if none.
-        //  Checks walls, the mesh (if given) and the blocks already added.
+        //  Checks walls, the mesh (if given) and the blocks already added;
+        //  gap: the clearance required between surfaces (the generator
+        //  keeps the DEM's contactMargin, so that no block starts in
+        //  contact)
         std::string placementError
         (
             const clumpDEM::world& w,
@@ -199,7 +204,8 @@ class blockBuilder
             const clumpDEM::vector& x,
             const clumpDEM::quaternion& q,
             const polyMesh* mesh,
-            const scalar tol
+            const scalar tol,
+            const scalar gap = 0
         ) const;
 
         //- The planes of the walls sub-dictionary

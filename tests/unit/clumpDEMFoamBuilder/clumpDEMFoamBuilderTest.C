@@ -299,6 +299,56 @@ TEST(clumpDEMFoamBuilder, generatorNoOverlapInsideReproducible)
 }
 
 
+TEST(clumpDEMFoamBuilder, generatorKeepsTheContactMargin)
+{
+    // With dem { contactMargin m; } the generated blocks start at least m
+    // apart and m from the walls, so that none starts in contact; read
+    // into the settings
+    std::string text(base2D);
+    text.replace(text.find("stepFraction 0.02;"), 18, "stepFraction 0.02; contactMargin 0.004;");
+    built r;
+    r.dict.reset(new dictionary(parse(text
+      + "generate { shape plate4; material concrete; number 40;"
+        " boxMin (0.05 0.05 0); boxMax (0.6 0.6 0); seed 3; angle random; }")));
+    const clumpDEM::settings s(settings2D(*r.dict));
+    EXPECT_DOUBLE_EQ(s.contactMargin, 0.004);
+    r.w.reset(new clumpDEM::world(s));
+    r.b.reset(new blockBuilder(*r.dict, 2, 0.01, 0.005));
+    r.b->build(*r.w, box(), nullptr);
+    const clumpDEM::world& w = *r.w;
+    ASSERT_EQ(w.nBlocks(), 40);
+    double smallest = 1e300;
+    for (int i = 0; i < w.nBlocks(); ++i)
+    {
+        for (int j = i + 1; j < w.nBlocks(); ++j)
+        {
+            smallest = std::min(smallest, minGap(w, i, j));
+        }
+        for (int e = 0; e < 4; ++e)
+        {
+            const clumpDEM::vector c = w.elementCentre(i, e);
+            EXPECT_GE(std::min(c.x(), c.y()), 0.005 + 0.004);
+        }
+    }
+    EXPECT_GE(smallest, 0.004);
+    // A dense region: without the margin some pairs come closer than it
+    built z = build2D
+    (
+        "generate { shape plate4; material concrete; number 40;"
+        " boxMin (0.05 0.05 0); boxMax (0.6 0.6 0); seed 3; angle random; }"
+    );
+    double smallest0 = 1e300;
+    for (int i = 0; i < z.w->nBlocks(); ++i)
+    {
+        for (int j = i + 1; j < z.w->nBlocks(); ++j)
+        {
+            smallest0 = std::min(smallest0, minGap(*z.w, i, j));
+        }
+    }
+    EXPECT_LT(smallest0, 0.004);
+}
+
+
 TEST(clumpDEMFoamBuilder, generatorFixedAngleAndEmptySystem)
 {
     // angle as a number [deg]: every generated block has that orientation

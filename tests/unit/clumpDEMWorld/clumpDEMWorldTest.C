@@ -346,6 +346,78 @@ TEST(clumpDEMWorld, restingBlockContactForceBalancesWeight)
 }
 
 
+TEST(clumpDEMWorld, contactMarginStartsContactsAtTheGap)
+{
+    // A square of four elements (r = 1 cm) released with a gap of half the
+    // margin under its lower elements: with contactMargin m it rests on the
+    // floor with its elements a gap in (0, m) above it, the contact carrying
+    // its weight; without a margin it falls until the elements overlap the
+    // floor. Two blocks side by side at a gap of m/2 push apart with the
+    // margin and stay put without it (no gravity).
+    const double r = 0.01, m = 0.002;
+    auto floorCase = [&](double margin)
+    {
+        settings s;
+        s.nDim = 2;
+        s.depth = 0.05;
+        s.contactMargin = margin;
+        auto w = std::make_unique<world>(s);
+        w->addMaterial(makeMaterial(2400, 1e8, 0.2, 0.5, 0.2));
+        w->addShape(shape::named("square2x2", r, 0, 0, "sq", 2, 0.05));
+        w->addWall({"floor", vector::Zero(), vector(0, 1, 0)});
+        w->addBlock(0, 0, vector(0, 2*r + 0.5*m, 0), identity(), vector::Zero(), vector::Zero());
+        w->check();
+        for (int i = 0; i < 400; ++i) w->advance(1e-3);
+        return w;
+    };
+    {
+        auto w = floorCase(m);
+        const world::block& k = w->blockAt(0);
+        const double gap = k.x.y() - 2*r;      // lower elements' surfaces
+        EXPECT_GT(gap, 0.05*m) << "gap " << gap;
+        EXPECT_LT(gap, m) << "gap " << gap;
+        EXPECT_NEAR(k.fContact.y(), k.mass*9.81, 1e-6*k.mass*9.81);
+        EXPECT_LT(k.v.norm(), 1e-6);
+    }
+    {
+        auto w = floorCase(0);
+        EXPECT_LT(w->blockAt(0).x.y() - 2*r, 0) << "no margin: overlaps";
+    }
+    auto pairCase = [&](double margin)
+    {
+        settings s;
+        s.nDim = 2;
+        s.depth = 0.05;
+        s.gravity = vector::Zero();
+        s.contactMargin = margin;
+        world w(s);
+        w.addMaterial(makeMaterial(2400, 1e8, 0.2, 0.5, 0.9));
+        w.addShape(shape::named("square2x2", r, 0, 0, "sq", 2, 0.05));
+        w.addBlock(0, 0, vector(0, 0, 0), identity(), vector::Zero(), vector::Zero());
+        w.addBlock(0, 0, vector(4*r + 0.5*m, 0, 0), identity(), vector::Zero(), vector::Zero());
+        w.check();
+        for (int i = 0; i < 50; ++i) w.advance(1e-3);
+        return w.blockAt(1).v.x() - w.blockAt(0).v.x();
+    };
+    EXPECT_GT(pairCase(m), 1e-3);
+    EXPECT_EQ(pairCase(0), 0);
+
+    // A margin of an element radius or more, or a negative one, is an error
+    settings bad;
+    bad.nDim = 2;
+    bad.contactMargin = -1e-3;
+    EXPECT_NE(message([&]{ world x(bad); }).find("contactMargin"), std::string::npos);
+    bad.contactMargin = r;
+    world w(bad);
+    w.addMaterial(makeMaterial(2400, 1e8, 0.2, 0.5, 0.2));
+    w.addShape(shape::named("square2x2", r, 0, 0, "sq", 2, 1));
+    w.addBlock(0, 0, vector(0, 0.1, 0), identity(), vector::Zero(), vector::Zero());
+    const std::string msg = message([&]{ w.check(); });
+    EXPECT_NE(msg.find("contactMargin"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("block 0 element 0"), std::string::npos) << msg;
+}
+
+
 TEST(clumpDEMWorld, stableStepUsesEffectiveMassAndWarns)
 {
     settings s;
