@@ -3,7 +3,12 @@
 
 Usage: terminalVelocity.py blocks.dat d rhoRatio g [ref] [t0 t1]
 
-    blocks.dat  postProcessing/blockCoupling/<t>/blocks.dat (blockCoupling)
+    blocks.dat  postProcessing/blockCoupling/<t>/blocks.dat (blockCoupling),
+                or the folder postProcessing/blockCoupling: the series of
+                all its start times joined, each one up to the start of the
+                next (a run continued from a written time starts a new
+                <t>/blocks.dat; what a stopped run wrote after its last
+                written time is replaced by the continuation)
     d           disk diameter [m]
     rhoRatio    rho_s/rho_f
     g           |g| [m/s2]
@@ -17,7 +22,47 @@ matplotlib, fallVelocity.png; prints the terminal velocity (mean fall
 velocity over t0 <= t/t_ref <= t1) and its error against ref.
 """
 import math
+import os
 import sys
+
+
+def seriesFiles(path):
+    """(start time, file) of each segment, in time order."""
+    if not os.path.isdir(path):
+        return [(None, path)]
+    segments = []
+    for name in os.listdir(path):
+        f = os.path.join(path, name, 'blocks.dat')
+        try:
+            start = float(name)
+        except ValueError:
+            continue
+        if os.path.isfile(f):
+            segments.append((start, f))
+    if not segments:
+        raise SystemExit('terminalVelocity.py: no <time>/blocks.dat in %s'
+                         % path)
+    return sorted(segments)
+
+
+def readSeries(path, block=0):
+    """(t, x, y, vy) of one block; segments joined at their start times."""
+    segments = seriesFiles(path)
+    rows = []
+    for i, (start, f) in enumerate(segments):
+        tEnd = segments[i + 1][0] if i + 1 < len(segments) else math.inf
+        with open(f) as inp:
+            for line in inp:
+                if line.startswith('#') or not line.strip():
+                    continue
+                w = line.split()
+                if int(w[1]) != block:
+                    continue
+                t = float(w[0])
+                if t > tEnd*(1 + 1e-12):
+                    break
+                rows.append((t, float(w[2]), float(w[3]), float(w[6])))
+    return rows
 
 
 def main(argv):
@@ -33,16 +78,8 @@ def main(argv):
     uRef = math.sqrt(math.pi*d/2*(ratio - 1)*g)
     tRef = d/uRef
 
-    rows = []
-    with open(path) as f:
-        for line in f:
-            if line.startswith('#') or not line.strip():
-                continue
-            w = line.split()
-            if int(w[1]) != 0:
-                continue
-            t, x, y, vy = float(w[0]), float(w[2]), float(w[3]), float(w[6])
-            rows.append((t, t/tRef, -vy, -vy/uRef, x, y))
+    rows = [(t, t/tRef, -vy, -vy/uRef, x, y)
+            for t, x, y, vy in readSeries(path)]
 
     with open('fallVelocity.dat', 'w') as out:
         out.write('# u_ref = %.6g m/s, t_ref = %.6g s\n' % (uRef, tRef))
