@@ -17,8 +17,13 @@ when present. Prints "key value" lines:
     maxOverlapRatio         largest overlap between elements of different
                             blocks over the smaller radius
     nOutside                elements outside the tank (mesh bounds)
-    peakHeightStar, widthStar, reposeAngle, nInMound   (from the last row of
-                            depositProfile, if any; lengths over L)
+    centreStar, spreadStar  mean and standard deviation of the blocks'
+                            centres along x, over L (where the deposit lies
+                            and how far it spreads)
+    peakHeightStar, peakPositionStar, footprintLeftStar, footprintRightStar,
+    widthStar, reposeAngle, nInMound   (from the last row of depositProfile,
+                            if any; lengths over L, positions along the bed
+                            from its bedPoint)
     ok                      1 when nMoving = 0, nOutside = 0 and
                             maxOverlapRatio <= F (default 0.05), else 0
 Exit status 0 when ok, 1 otherwise.
@@ -70,6 +75,7 @@ def main(argv=None):
     last = rows[rows[:, 0] == tEnd]
 
     circles, owner, moving = [], [], 0
+    xs = last[:, names.index('x')]
     for row in last:
         b = int(row[names.index('block')])
         v = np.array([row[names.index(k)] for k in ('vx', 'vy', 'vz')])
@@ -108,11 +114,15 @@ def main(argv=None):
             worst = max(worst, ov.max())
 
     out = [('time', tEnd), ('nBlocks', len(last)), ('nMoving', moving),
-           ('maxOverlapRatio', worst), ('nOutside', outside)]
+           ('maxOverlapRatio', worst), ('nOutside', outside),
+           ('centreStar', xs.mean()/L), ('spreadStar', xs.std()/L)]
     try:
         h, _, dn, dr = pbs.joined_table(case, 'depositProfile.dat')
         if dr is not None and len(dr):
             for key, col in (('peakHeightStar', 'peakHeight'),
+                             ('peakPositionStar', 'peakPosition'),
+                             ('footprintLeftStar', 'footprintLeft'),
+                             ('footprintRightStar', 'footprintRight'),
                              ('widthStar', 'width'),
                              ('reposeAngle', 'reposeAngle'),
                              ('nInMound', 'nInMound')):

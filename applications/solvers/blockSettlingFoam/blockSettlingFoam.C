@@ -178,6 +178,10 @@ int main(int argc, char *argv[])
         {
             Info<< ", " << blocks.world().nAsleep() << " blocks asleep";
         }
+        if (const label nHeld = blocks.world().nHeld())
+        {
+            Info<< ", " << nHeld << " blocks held";
+        }
         Info<< ");"
             << " totals: flow = " << cpuFlowSum
             << " s, coupling = " << cpuCouplingSum

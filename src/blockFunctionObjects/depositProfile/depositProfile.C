@@ -187,7 +187,8 @@ bool Foam::functionObjects::depositProfile::write()
         const clumpDEM::shape& s = w.shapeOf(b);
         const scalar speed =
             blk.v.norm() + blk.omega.norm()*blockScales::extent(s);
-        if (!(speed < restSpeed_))
+        // Not yet released (held until releaseTime): not part of the deposit
+        if (blk.held() || !(speed < restSpeed_))
         {
             continue;
         }

@@ -14,7 +14,8 @@ Description
 
     At rest: a block whose fastest point moves slower than restSpeed,
         |v| + |omega| R_b < restSpeed,  R_b = max(|offset| + radius) of its
-    elements.
+    elements; blocks still held for a staged release (releaseTime in
+    blockProperties) are not part of the deposit.
 
     Geometry (depositGeometry.H): every element of a block at rest is a
     circle (a disc in 2D; a sphere in 3D seen from the side, i.e. projected

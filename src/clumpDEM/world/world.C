@@ -506,6 +506,7 @@ void clumpDEM::world::advance(double dt)
         if (dt == 0) return;
         throw inputError("advance: time step " + std::to_string(dt) + " must be > 0");
     }
+    releaseDue();
     syncOrientation();
     updateExtremes();
 
@@ -553,6 +554,64 @@ void clumpDEM::world::advance(double dt)
     time_ += dt;
     lastSubSteps_ = int(n);
     updateSleep();
+}
+
+
+void clumpDEM::world::holdUntil(int b, double t)
+{
+    checkIndex(b);
+    if (!std::isfinite(t) || t < 0)
+    {
+        throw inputError
+        (
+            "block " + std::to_string(b) + ": release time "
+          + std::to_string(t) + " must be >= 0"
+        );
+    }
+    block& k = blocks_[b];
+    k.releaseTime = t;
+    if (t > time_)
+    {
+        k.fixed = true;
+        k.v.setZero();
+        k.omega.setZero();
+    }
+    else
+    {
+        k.fixed = false;
+    }
+    forcesValid_ = false;
+}
+
+
+void clumpDEM::world::releaseDue()
+{
+    // Due when the time has reached releaseTime to round-off of the sum of
+    // the steps that led to it
+    const double tol = 1e-12*std::max(1.0, std::abs(time_));
+    for (block& k : blocks_)
+    {
+        if (k.held() && time_ >= k.releaseTime - tol)
+        {
+            k.fixed = false;
+            k.asleep = false;
+            k.calm = 0;
+            k.v.setZero();
+            k.omega.setZero();
+            forcesValid_ = false;
+        }
+    }
+}
+
+
+int clumpDEM::world::nHeld() const
+{
+    int n = 0;
+    for (const block& k : blocks_)
+    {
+        if (k.held()) ++n;
+    }
+    return n;
 }
 
 

@@ -38,6 +38,13 @@ Description
     1/(1/m + r^2/lambda_min(I)) with r = boundingRadius (halved for two
     blocks).  settings.fixedStep above it gives a warning (once).
 
+    Staged release: a block with releaseTime > 0 is fixed (held at rest where
+    it is, as in a barge's hold) until the world's time reaches releaseTime;
+    the advance() that starts at or after it frees the block (fixed = false,
+    from rest) and integrates it from there.  A released block is one with
+    releaseTime > 0 and fixed false, so the state (which holds fixed and the
+    time) restarts it as it was.
+
     Contacts: element-element of different blocks (not two fixed blocks),
     element-wall.  Neighbour list (Verlet list) of the pairs closer than the
     sum of the radii + skin (settings.neighbourSkin x largest radius), built
@@ -95,6 +102,10 @@ public:
         vector fContact = vector::Zero(), tContact = vector::Zero(); // mean of the
                                     // last advance() (torque about x)
         bool fixed = false;         // does not move (keep v, omega zero)
+        double releaseTime = 0;     // > 0: held (fixed, at rest) until the
+                                    // world's time reaches it, then free
+        //- Still waiting for its releaseTime (released blocks are not fixed)
+        bool held() const { return fixed && releaseTime > 0; }
         bool asleep = false;        // at rest with balanced forces: not moved
                                     // until they stop balancing (settings)
         int calm = 0;               // consecutive calm advances (sleeping)
@@ -203,6 +214,8 @@ private:
     void kick(int b, double hh);
     void drift(int b, double h);
     void syncOrientation();
+    //- Before an advance: free the held blocks whose releaseTime has come
+    void releaseDue();
     //- After an advance: put calm blocks to sleep, wake the unbalanced ones
     void updateSleep();
     long long nWakes_ = 0;
@@ -253,6 +266,10 @@ public:
 
     void setExternal(int b, const vector& F, const vector& T);
 
+    //- Hold block b at rest where it is until the time reaches t (> 0; 0:
+    //  free now); throws inputError for a negative or non-finite t
+    void holdUntil(int b, double t);
+
     //- Advance by dt in sub-steps (see above)
     void advance(double dt);
 
@@ -271,6 +288,7 @@ public:
     std::vector<contact> contacts() const;   // active contacts (copies)
     long long contactEvaluations() const { return nContactEvaluations_; }
     int nAsleep() const;
+    int nHeld() const;                // still waiting for releaseTime
     long long nWakes() const { return nWakes_; }
     double kineticEnergy() const;
     double elasticEnergy() const;     // springs of the current contacts

@@ -473,6 +473,7 @@ void Foam::blockBuilder::addBlocks
         clumpDEM::vector x, v, omega;
         clumpDEM::quaternion q;
         bool fixed;
+        scalar releaseTime;
     };
     std::vector<item> items;
     forAll(blocks, bi)
@@ -486,6 +487,24 @@ void Foam::blockBuilder::addBlocks
         it.omega = toDEM(d.getOrDefault<vector>("omega", Zero));
         it.q = readOrientation(d);
         it.fixed = d.getOrDefault<bool>("fixed", false);
+        it.releaseTime = d.getOrDefault<scalar>("releaseTime", 0);
+        if (!(it.releaseTime >= 0))
+        {
+            FatalIOErrorInFunction(d)
+                << "blocks[" << bi << "]: releaseTime " << it.releaseTime
+                << " must be >= 0" << exit(FatalIOError);
+        }
+        if
+        (
+            it.releaseTime > 0
+         && (it.fixed || it.v.norm() > 0 || it.omega.norm() > 0)
+        )
+        {
+            FatalIOErrorInFunction(d)
+                << "blocks[" << bi << "]: releaseTime " << it.releaseTime
+                << " holds the block at rest until then: it cannot be fixed"
+                << " or have a velocity or omega" << exit(FatalIOError);
+        }
         if (nDim_ == 2)
         {
             it.x.z() = zMid_;
@@ -524,6 +543,10 @@ void Foam::blockBuilder::addBlocks
             }
         );
         w.blockAt(b).fixed = it.fixed;
+        if (it.releaseTime > 0)
+        {
+            callDEM(blocks[bi], name, [&]{ w.holdUntil(b, it.releaseTime); });
+        }
         blockNames_.push_back(name);
     }
 }
@@ -577,6 +600,16 @@ void Foam::blockBuilder::generate
     const label maxAttempts =
         d.getOrDefault<label>("maxAttempts", 1000*max(number, label(1)));
     const vector v = d.getOrDefault<vector>("velocity", Zero);
+    const scalar releaseInterval =
+        d.getOrDefault<scalar>("releaseInterval", 0);
+    if (!(releaseInterval >= 0) || (releaseInterval > 0 && mag(v) > 0))
+    {
+        FatalIOErrorInFunction(d)
+            << "generate: releaseInterval " << releaseInterval
+            << " must be >= 0, and 0 with a velocity (a held block is"
+            << " released from rest)" << exit(FatalIOError);
+    }
+    const label firstBlock = w.nBlocks();
 
     // angle: the word random, or a number [deg] (read by readOrientation)
     bool randomAngle = false;
@@ -699,6 +732,36 @@ void Foam::blockBuilder::generate
             << " (maxAttempts " << maxAttempts << ") inside boxMin " << boxMin
             << " boxMax " << boxMax << "; last rejection: "
             << lastError.c_str() << exit(FatalIOError);
+    }
+
+    // Staged release, as through a barge's opening: the lowest block (along
+    // gravity) first, then one every releaseInterval; the others are held
+    // at rest where they were placed until their turn
+    if (releaseInterval > 0)
+    {
+        const clumpDEM::vector down = w.config().gravity.normalized();
+        std::vector<label> order(number);
+        for (label i = 0; i < number; ++i)
+        {
+            order[i] = firstBlock + i;
+        }
+        std::stable_sort
+        (
+            order.begin(), order.end(),
+            [&](label a, label b)
+            {
+                return w.blockAt(a).x.dot(down) > w.blockAt(b).x.dot(down);
+            }
+        );
+        for (label k = 1; k < number; ++k)
+        {
+            const label b = order[k];
+            callDEM
+            (
+                d, blockNames_[b],
+                [&]{ w.holdUntil(b, k*releaseInterval); }
+            );
+        }
     }
 }
 

@@ -97,6 +97,8 @@ Usage
             velocity    (0 0 0);        // optional
             omega       (0 0 0);        // optional [rad/s]
             fixed       false;          // optional: never moves
+            releaseTime 0;              // optional [s]: > 0 holds it at
+                                        // rest where it is until then
         }
     );                              // blocks (); alone: a flow without blocks
 
@@ -111,6 +113,10 @@ Usage
         seed        1;
         angle       random;         // or a value [deg]
         maxAttempts 100000;         // optional, default 1000*number
+        releaseInterval 0;          // optional [s]: > 0 releases them one
+                                    // at a time, the lowest (along g)
+                                    // first at t = 0, the next after this
+                                    // interval; the rest held at rest
     }
     \endverbatim
 

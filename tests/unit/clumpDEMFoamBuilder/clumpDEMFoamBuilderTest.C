@@ -16,6 +16,7 @@ Description
 #include "IStringStream.H"
 #include "error.H"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -408,6 +409,53 @@ TEST(clumpDEMFoamBuilder, generator3DRandomRotations)
         }
     }
     EXPECT_LT(meanAxis.norm(), 0.6);
+}
+
+
+TEST(clumpDEMFoamBuilder, stagedReleaseLowestFirst)
+{
+    // generate with releaseInterval: the lowest block (gravity -y) free at
+    // t = 0, the k-th lowest held until k*interval; an explicit block's
+    // releaseTime holds it until then
+    built a = build2D
+    (
+        "generate { shape sq; material concrete; number 12;"
+        " boxMin (0.1 0.3 0); boxMax (0.9 0.9 0); seed 3; angle 0;"
+        " releaseInterval 0.02; }"
+    );
+    const clumpDEM::world& w = *a.w;
+    ASSERT_EQ(w.nBlocks(), 12);
+    EXPECT_EQ(w.nHeld(), 11);
+    std::vector<std::pair<double, double>> yt;
+    for (int b = 0; b < 12; ++b)
+    {
+        yt.push_back({w.blockAt(b).x.y(), w.blockAt(b).releaseTime});
+        EXPECT_EQ(w.blockAt(b).fixed, w.blockAt(b).releaseTime > 0);
+    }
+    std::sort(yt.begin(), yt.end());
+    for (int k = 0; k < 12; ++k)
+    {
+        EXPECT_NEAR(yt[k].second, 0.02*k, 1e-15) << k << "-th lowest";
+    }
+
+    built b = build2D
+    (
+        "blocks ({ shape sq; material concrete; position (0.5 0.5 0);"
+        " releaseTime 0.3; });"
+    );
+    EXPECT_EQ(b.w->nHeld(), 1);
+    EXPECT_EQ(b.w->blockAt(0).releaseTime, 0.3);
+
+    EXPECT_NE(errorOf("blocks ({ shape sq; material concrete; position (0.5 0.5 0);"
+                      " releaseTime -1; });").find("blocks[0]: releaseTime -1"),
+        std::string::npos);
+    EXPECT_NE(errorOf("blocks ({ shape sq; material concrete; position (0.5 0.5 0);"
+                      " releaseTime 1; velocity (1 0 0); });").find("cannot be fixed"),
+        std::string::npos);
+    EXPECT_NE(errorOf("generate { shape sq; material concrete; number 2;"
+                      " boxMin (0.1 0.3 0); boxMax (0.9 0.9 0);"
+                      " releaseInterval 0.1; velocity (0 -1 0); }")
+        .find("generate: releaseInterval"), std::string::npos);
 }
 
 

@@ -658,3 +658,69 @@ TEST(clumpDEMWorld, sleepingBlocksStayPutAndWakeWhenLoaded)
     bad.wakeForce = 0;
     EXPECT_NE(message([&]{ bad.validate(); }).find("wakeForce"), std::string::npos);
 }
+
+
+TEST(clumpDEMWorld, heldBlocksWaitForTheirReleaseTime)
+{
+    // Two squares side by side in free fall: block 0 free from the start,
+    // block 1 held until t1 = 0.05 s. The held one does not move at all
+    // until then (v, omega zero, x bit for bit) and then falls from rest:
+    // after release y1 = y1(0) - g (t - t1)^2/2, exactly what block 0 did
+    // over the same time since its own release (velocity Verlet is exact
+    // for constant gravity). A restart written while it is held continues
+    // identically through the release.
+    settings s;
+    s.nDim = 2;
+    s.depth = 0.05;
+    auto make = [&s]()
+    {
+        auto w = std::make_unique<world>(s);
+        w->addMaterial(makeMaterial(2400, 1e8, 0.2, 0.5, 0.2));
+        w->addShape(shape::named("square2x2", 0.01, 0, 0, "sq", 2, 0.05));
+        w->addBlock(0, 0, vector(0, 1, 0), identity(), vector::Zero(), vector::Zero());
+        w->addBlock(0, 0, vector(0.1, 1, 0), identity(), vector(0.5, 0, 0), vector(0, 0, 3));
+        w->holdUntil(1, 0.05);
+        return w;
+    };
+    auto w = make();
+    EXPECT_EQ(w->nHeld(), 1);
+    EXPECT_TRUE(w->blockAt(1).fixed);
+    EXPECT_EQ(w->blockAt(1).v, vector::Zero()) << "held at rest";
+    EXPECT_EQ(w->blockAt(1).omega, vector::Zero());
+
+    const double dt = 1e-3, g = 9.81;
+    const vector x1(0.1, 1, 0);
+    std::vector<double> y0;              // block 0's drop after n steps
+    int n = 0;
+    for (; n < 50; ++n)
+    {
+        y0.push_back(1 - w->blockAt(0).x.y());
+        w->advance(dt);
+        ASSERT_EQ(w->blockAt(1).x, x1) << "held block moved at step " << n;
+        ASSERT_EQ(w->blockAt(1).v, vector::Zero());
+    }
+    // Restart while held
+    std::stringstream state;
+    w->write(state);
+    auto twin = make();
+    twin->read(state);
+    EXPECT_EQ(twin->nHeld(), 1);
+
+    for (int k = 0; k < 40; ++k, ++n)
+    {
+        w->advance(dt);
+        twin->advance(dt);
+        y0.push_back(1 - w->blockAt(0).x.y());
+        const double drop1 = 1 - w->blockAt(1).x.y();
+        ASSERT_NEAR(drop1, y0[k + 1], 1e-12) << "after release, step " << k;
+        ASSERT_EQ(twin->blockAt(1).x, w->blockAt(1).x);
+    }
+    EXPECT_EQ(w->nHeld(), 0);
+    EXPECT_FALSE(w->blockAt(1).fixed);
+    EXPECT_NEAR(w->blockAt(1).v.y(), -g*40*dt, 1e-9);
+    EXPECT_EQ(w->blockAt(1).x.x(), 0.1) << "released from rest: no drift";
+    EXPECT_EQ(w->blockAt(1).omega, vector::Zero());
+
+    EXPECT_NE(message([&]{ w->holdUntil(0, -1); }).find("block 0: release time"), std::string::npos);
+    EXPECT_NE(message([&]{ w->holdUntil(0, std::nan("")); }).find("release time"), std::string::npos);
+}

@@ -1,0 +1,66 @@
+"""Check a staged release on the dry DEM run of check.py's case (clumpDEMFoam),
+with the flying plate (block 6) given releaseTime 0.02 instead of a velocity.
+
+- Until t = 0.02 the plate is held where it is: x, y, angle exactly the
+  initial ones, v = 0 (blockKinematics rows).
+- After, it falls from rest: y = y0 - g (t - 0.02)^2/2, x and angle fixed.
+- depositProfile does not count it while it is held (nAtRest 6, the pile
+  only), though a held block has v = 0; at the end it is in flight.
+
+Usage: checkHeld.py <case dir>; exit 0 when all checks pass."""
+import os
+import sys
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..', 'functionObjectsLES'))
+from regressionTools import read_table, check, report   # noqa: E402
+sys.path.insert(0, HERE)                 # this folder's check.py first
+import check as base                                     # noqa: E402
+one, X0, ANGLE0, PLATE, G = base.one, base.X0, base.ANGLE0, base.PLATE, base.G
+
+T_RELEASE = 0.02
+
+
+def main(case):
+    path = one(case, 'blockKinematics/*/blockKinematics.dat')
+    if path is None:
+        return report('checks')
+    names, rows, _ = read_table(path)
+    col = {n: i for i, n in enumerate(names)}
+    p = rows[rows[:, col['block']] == PLATE]
+    t = p[:, 0]
+    held = t < T_RELEASE - 1e-9
+    check('plate rows held (t < 0.02, one per step)', held.sum(), 19, 20)
+    check('held: max|x - x0| + |y - y0| [m]',
+          np.max(abs(p[held, col['x']] - X0[0]) + abs(p[held, col['y']] - X0[1])),
+          0, 0)
+    check('held: max|v| [m/s]',
+          np.max(abs(p[held][:, [col['vx'], col['vy']]])), 0, 0)
+    fr = ~held
+    ye = X0[1] - 0.5 * G * (t[fr] - T_RELEASE)**2
+    check('released: max|y - (y0 - g (t - 0.02)^2/2)| [m]',
+          np.max(abs(p[fr, col['y']] - ye)), 0, 1e-6)
+    check('released: max|x - x0| [m] (from rest)',
+          np.max(abs(p[fr, col['x']] - X0[0])), 0, 1e-12)
+    check('released: max|angle - 30 deg|',
+          np.max(abs(p[fr, col['angle']] - ANGLE0)), 0, 1e-9)
+    check('released: last vy [m/s] = -g (0.05 - 0.02)',
+          p[-1, col['vy']], -G * 0.03 * 1.001, -G * 0.03 * 0.999)
+
+    dpath = one(case, 'mound/*/depositProfile.dat')
+    if dpath is not None:
+        dn, drows, _ = read_table(dpath)
+        dcol = {n: i for i, n in enumerate(dn)}
+        check('depositProfile rows', len(drows), 10, 10)
+        h = drows[:, 0] <= T_RELEASE + 1e-9
+        check('rows while held', h.sum(), 4, 4)
+        check('nAtRest - 6 while held (the held plate, v = 0, not counted)',
+              np.max(abs(drows[h, dcol['nAtRest']] - 6)), 0, 0)
+        check('nAtRest at t = 0.05 (in flight at 0.29 m/s)',
+              drows[-1, dcol['nAtRest']], 6, 6)
+    return report('checks')
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv[1]))
