@@ -407,6 +407,25 @@ void clumpDEM::world::setExternal(int b, const vector& F, const vector& T)
 }
 
 
+void clumpDEM::world::addVelocity(int b, const vector& dv, const vector& dw)
+{
+    checkIndex(b);
+    block& B = blocks_[b];
+    if (B.fixed || B.asleep)
+    {
+        return;
+    }
+    B.v += dv;
+    B.omega += dw;
+    if (settings_.nDim == 2)
+    {
+        B.v.z() = 0;
+        B.omega.x() = 0;
+        B.omega.y() = 0;
+    }
+}
+
+
 double clumpDEM::world::massStar(int bi, int bj) const
 {
     const double mi = blocks_[bi].mass;

@@ -266,6 +266,12 @@ public:
 
     void setExternal(int b, const vector& F, const vector& T);
 
+    //- Change the velocity and angular velocity of block b by dv, dw (a
+    //  momentum exchange with the flow outside the DEM step); nothing for a
+    //  fixed, held or sleeping block; in 2D only the in-plane part of dv and
+    //  the part of dw about z
+    void addVelocity(int b, const vector& dv, const vector& dw);
+
     //- Hold block b at rest where it is until the time reaches t (> 0; 0:
     //  free now); throws inputError for a negative or non-finite t
     void holdUntil(int b, double t);
