@@ -25,6 +25,7 @@ next one (the continuation replaces what it overlaps).
                                 <case>/postProcessing/<name>/*/<file>
     blockState(case)            the per-block table of blockSystem,
                                 postProcessing/blocks/*/blockState.dat joined
+    blockStateFiles(case)       [(start, path)] of those files
     segments(folder, filename)  [(start, path)] in start-time order
     join(tables)                the rows of tables joined (see above)
     parts(path)                 [(edges, Table)] of a table whose header
@@ -40,7 +41,6 @@ len(t), t.array() (rows x columns, numpy).
 Used by every script of the project that reads a table (tools/, tests/,
 tutorials/).
 """
-import glob
 import os
 
 try:
@@ -269,10 +269,26 @@ def blockState(case):
     Tcontact_x Tcontact_y Tcontact_z."""
     if os.path.isfile(case):
         return read(case)
+    # TRANSITION (removed when the new blockSystem table lands): the old
+    # postProcessing/blockCoupling/<t>/blocks.dat under the new names
+    old = os.path.join(case, 'postProcessing', 'blockCoupling')
+    if segments(old, 'blocks.dat'):
+        t = series(old, 'blocks.dat')
+        t.names = [{'omegax': 'omega_x', 'omegay': 'omega_y',
+                    'omegaz': 'omega_z', 'Fflowx': 'Fhydro_x',
+                    'Fflowy': 'Fhydro_y', 'Fflowz': 'Fhydro_z',
+                    'Tflowx': 'Thydro_x', 'Tflowy': 'Thydro_y',
+                    'Tflowz': 'Thydro_z'}.get(n, n) for n in t.names]
+        return t
     return table(case, 'blockState.dat', 'blocks')
 
 
 def blockStateFiles(case):
-    """The paths of postProcessing/blocks/*/blockState.dat of a case."""
-    return sorted(glob.glob(os.path.join(case, 'postProcessing', 'blocks',
-                                         '*', 'blockState.dat')))
+    """[(start, path)] of the block tables of a case, by start time."""
+    # TRANSITION (removed with the old table)
+    old = segments(os.path.join(case, 'postProcessing', 'blockCoupling'),
+                   'blocks.dat')
+    if old:
+        return old
+    return segments(os.path.join(case, 'postProcessing', 'blocks'),
+                    'blockState.dat')

@@ -1,14 +1,15 @@
 #!/usr/bin/python3
 """Fall velocity of a settling disk and its terminal value.
 
-Usage: terminalVelocity.py blocks.dat d rhoRatio g [ref] [t0 t1]
+Usage: terminalVelocity.py CASE d rhoRatio g [ref] [t0 t1]
 
-    blocks.dat  postProcessing/blockCoupling/<t>/blocks.dat (blockCoupling),
-                or the folder postProcessing/blockCoupling: the series of
-                all its start times joined, each one up to the start of the
+    CASE        the case folder: its block table
+                postProcessing/blocks/<t>/blockState.dat, the series of all
+                its start times joined, each one up to the start of the
                 next (a run continued from a written time starts a new
-                <t>/blocks.dat; what a stopped run wrote after its last
-                written time is replaced by the continuation)
+                <t>/blockState.dat; what a stopped run wrote after its last
+                written time is replaced by the continuation;
+                tools/blockTables.py); or one blockState.dat file
     d           disk diameter [m]
     rhoRatio    rho_s/rho_f
     g           |g| [m/s2]
@@ -25,48 +26,18 @@ import math
 import os
 import sys
 
-
-def importSeries():
-    """tools/postProcessingSeries.py of this project: beside the tutorials
-    in the repository, or under $BLOCKSETTLING_PROJECT (etc/bashrc sets it)
-    for a copied case."""
-    here = os.path.dirname(os.path.abspath(__file__))
-    for project in (os.path.join(here, '..', '..', '..'),
-                    os.environ.get('BLOCKSETTLING_PROJECT', '')):
-        tools = os.path.join(project, 'tools')
-        if os.path.isfile(os.path.join(tools, 'postProcessingSeries.py')):
-            sys.path.insert(0, tools)
-            import postProcessingSeries
-            return postProcessingSeries
-    raise SystemExit('terminalVelocity.py: tools/postProcessingSeries.py not'
-                     ' found; source the project\'s etc/bashrc')
-
-
-def readRows(path, block):
-    """(t, x, y, vy) of one block in one blocks.dat."""
-    rows = []
-    with open(path) as inp:
-        for line in inp:
-            if line.startswith('#') or not line.strip():
-                continue
-            w = line.split()
-            if int(w[1]) == block:
-                rows.append((float(w[0]), float(w[2]), float(w[3]),
-                             float(w[6])))
-    return rows
+try:
+    import blockTables
+except ImportError:     # run without the project's bsPython (etc/RunFunctions)
+    sys.path.insert(0, os.path.join(os.environ.get('BLOCKSETTLING_PROJECT', ''),
+                                    'tools'))
+    import blockTables
 
 
 def readSeries(path, block=0):
-    """(t, x, y, vy) of one block, from one blocks.dat or from the folder
-    postProcessing/blockCoupling with its start times joined."""
-    if not os.path.isdir(path):
-        return readRows(path, block)
-    series = importSeries()
-    segments = series.segments(path, 'blocks.dat')
-    if not segments:
-        raise SystemExit('terminalVelocity.py: no <time>/blocks.dat in %s'
-                         % path)
-    return series.join(readRows(f, block) for _, f in segments)
+    """(t, x, y, vy) of one block of the case (or table) path."""
+    rows = blockTables.blockState(path).where(block=block).records()
+    return [(r.time, r.x, r.y, r.vy) for r in rows]
 
 
 def main(argv):

@@ -1,0 +1,75 @@
+"""Shared by the Python of the regression checks (tests/regression/<group>/
+<name>/*.py): the project's table reader, the settling-disk scales, the
+series a blockSettlingFoam log prints, and the pass/fail report.
+
+    import checks                  (checkFunctions puts this folder and
+                                    tools/ on PYTHONPATH)
+    checks.blockTables             tools/blockTables.py
+    checks.blockRows(case='.')     the per-block table's records
+                                   (postProcessing/blocks/*/blockState.dat
+                                   joined over start times), time > 0
+    checks.uRef(d, ratio, g=9.81)  sqrt(pi d/2 |ratio - 1| g)
+    checks.logSeries(log)          {'courant': [(t, max Co)], 'uLiquid':
+                                   [(t, max |U| in the liquid)],
+                                   'continuity': [sum local after the rigid
+                                   correction]}
+    c = checks.Report(); c.fail(msg) (prints FAIL: msg); c.done() prints
+    PASS or FAILED and returns the exit status
+"""
+import math
+import re
+
+import blockTables
+
+
+def blockRows(case='.', block=None):
+    """Records of the block table of case (a blockState.dat path or a case
+    folder), the time steps only (time > 0), of one block or all."""
+    table = blockTables.blockState(case)
+    if block is not None:
+        table = table.where(block=block)
+    return [r for r in table.records() if r.time > 0]
+
+
+def uRef(d, ratio, g=9.81):
+    return math.sqrt(math.pi*d/2*abs(ratio - 1)*g)
+
+
+_patterns = {
+    'courant': re.compile(r'^Courant Number mean: \S+ max: (\S+)'),
+    'uLiquid': re.compile(r'max \|U\| in the liquid = (\S+)'),
+}
+_time = re.compile(r'^Time = (\S+)')
+_continuity = re.compile(
+    r'^Rigid correction: time step continuity errors : sum local = ([^,]+),')
+
+
+def logSeries(log='log.blockSettlingFoam'):
+    out = {'courant': [], 'uLiquid': [], 'continuity': []}
+    t = None
+    with open(log) as f:
+        for line in f:
+            m = _time.match(line)
+            if m:
+                t = float(m.group(1))
+            for key, pattern in _patterns.items():
+                m = pattern.search(line)
+                if m and t is not None:
+                    out[key].append((t, float(m.group(1))))
+            m = _continuity.match(line)
+            if m:
+                out['continuity'].append(float(m.group(1)))
+    return out
+
+
+class Report(object):
+    def __init__(self):
+        self.ok = True
+
+    def fail(self, message):
+        print('FAIL: ' + message)
+        self.ok = False
+
+    def done(self):
+        print('PASS' if self.ok else 'FAILED')
+        return 0 if self.ok else 1

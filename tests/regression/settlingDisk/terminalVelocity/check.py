@@ -1,0 +1,49 @@
+"""settlingDisk/terminalVelocity (argument: the work folder with case/ and
+halfStep/, each with the terminalVelocity file of terminalVelocity.py):
+terminal velocity against the stored value and the reference, continuity
+after the rigid correction, the half-step run, the lateral drift."""
+import sys
+
+import checks
+
+# Stored reference: blockSettlingFoam at d/8, serial, made on 2026-12-16
+# (on top of commit 24697b8) with this repository's tutorial dictionaries
+# (nSubSample 8, maxCo 0.5, maxBlockCourant 0.25, muSolid = liquid
+# viscosity) and the defaults partialCells rigid, rigidFlux increment,
+# velocityReference block. Command: this check (its half-step run gave
+# 0.57034). Before: 0.60608 (partialCells solidPart, rigidFlux
+# interpolate), 0.65701 (velocityReference mixture).
+ref, tol = 0.57331, 0.01
+work = sys.argv[1]
+
+
+def terminal(case):
+    with open(case + '/terminalVelocity') as f:
+        return float(f.read().split()[0])
+
+
+c = checks.Report()
+vt = terminal(work + '/case')
+if not (ref*(1 - tol) <= vt <= ref*(1 + tol)):
+    c.fail('terminal velocity/u_ref = %.8g, allowed [%g*(1-%g), %g*(1+%g)]' % (vt, ref, tol, ref, tol))
+if not (0.570*0.97 <= vt <= 0.570*1.03):
+    c.fail('terminal velocity/u_ref = %.8g, allowed [0.5529, 0.5871] (0.570 +- 3 %%) at d/8' % vt)
+
+cont = checks.logSeries(work + '/case/log.blockSettlingFoam')['continuity']
+maxCont = max(cont)
+if not maxCont < 1e-8:
+    c.fail('continuity error after the rigid correction %.6g, allowed < 1e-8' % maxCont)
+
+vtHalf = terminal(work + '/halfStep')
+dtDiff = abs((vt - vtHalf)/vtHalf)
+if not dtDiff < 0.012:
+    c.fail('terminal velocity/u_ref %.8g (maxBlockCourant 0.25) against %.8g (0.125): relative difference %.4g, allowed < 0.012'
+           % (vt, vtHalf, dtDiff))
+
+maxDx = max(abs(r.x - 0.01) for r in checks.blockRows(work + '/case'))
+if not maxDx < 1e-5:
+    c.fail('lateral drift %.3g m, allowed < 1e-5 m (4e-3 d)' % maxDx)
+
+print('terminal velocity/u_ref = %.8g (stored %g; %.8g with half the step, difference %.4g), max continuity error %.6g, max drift %.3g m'
+      % (vt, ref, vtHalf, dtDiff, maxCont, maxDx))
+sys.exit(c.done())
