@@ -20,6 +20,25 @@ Description
     Plain class (no mesh); the caller sums the bin weights across processors
     (binWeights, then normalise).
 
+Usage
+    \verbatim
+    const bandDistribution bands(20, 1e-6, 1, true);   // 20 log bands
+    scalarField w(bands.binWeights(P, cellWeights));   // nBands + 2 bins
+    Pstream::listCombineGather(w, plusEqOp<scalar>()); // over processors
+    Pstream::listCombineScatter(w);
+    bandDistribution::normalise(w);                    // sums to 1
+    \endverbatim
+
+    Constructor arguments:
+    \table
+        Argument    | Description                            | Valid
+        nBands      | number of bands between min and max    | >= 1
+        min         | lowest band edge e_0                   | > 0 if logarithmic
+        max         | highest band edge e_nBands             | > min
+        logarithmic | logarithmic (true) or linear (false) spacing |
+    \endtable
+    Invalid arguments are a FatalError.
+
 SourceFiles
     bandDistribution.C
 

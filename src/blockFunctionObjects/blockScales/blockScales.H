@@ -35,6 +35,31 @@ Description
         velocityScale  | U [m/s] instead of the automatic one | no   | automatic
     \endtable
 
+Usage
+    Not a function object of its own: the entries go in the dictionary of
+    blockKinematics or depositProfile, e.g.
+    \verbatim
+    blockKinematics1
+    {
+        type            blockKinematics;
+        libs            ("libblockFunctionObjects.so");
+        rhoLiquid       1000;       // [kg/m3]
+        referenceBlock  0;
+        lengthScale     automatic;  // or L [m]
+        velocityScale   automatic;  // or U [m/s]
+    }
+    \endverbatim
+    The scales L, U, T, W and their formulas are written as header lines of
+    the table.
+
+    In code:
+    \verbatim
+    blockScales scales;
+    scales.read(dict);
+    scales.update(mesh, blockScales::lookupBlocks(mesh, name(), dict), dict);
+    const scalar tStar = t/scales.T();
+    \endverbatim
+
 SourceFiles
     blockScales.C
 

@@ -36,6 +36,26 @@ Description
     two flanks (of the one that could be fitted when only one had >= 2
     samples).  A flank without 2 samples gives angle -1 (not available).
 
+Usage
+    \verbatim
+    std::vector<depositGeometry::circle> c{{0, 0.005, 0.005}, {0.01, 0.005, 0.005}};
+    depositGeometry::profile prof;
+    const depositGeometry::moundShape m =
+        depositGeometry::measure(c, 0.001, 0.001, 0.2, 0.8, prof);
+    // m.peakHeight, m.width, m.left.angleDeg, m.reposeAngleDeg, prof.H
+    \endverbatim
+
+    Arguments of measure:
+    \table
+        Argument | Description                                   | depositProfile entry
+        circles  | (s, h, r) of every element of the blocks at rest | -
+        ds       | envelope sample spacing [m]                   | resolution
+        gap      | footprint gaps narrower than this are bridged [m] | gap
+        fitLow   | lowest height of the flank fit / peak height  | fitRange (first)
+        fitHigh  | highest height of the flank fit / peak height | fitRange (second)
+        prof     | returned: the envelope sampled over the footprint | -
+    \endtable
+
 SourceFiles
     depositGeometry.C
 

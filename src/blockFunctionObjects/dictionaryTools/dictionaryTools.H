@@ -12,6 +12,25 @@ Description
       "automatic" (missing = automatic);
     - readChoice: a word entry that must be one of two words.
 
+Usage
+    \verbatim
+    scalar maxValue = 0;
+    const bool automatic =
+        dictionaryTools::readNumberOrAutomatic(dict, "max", maxValue, true);
+    const bool logarithmic =
+        dictionaryTools::readChoice
+        (
+            dict, "bands", "logarithmic", "linear", "logarithmic"
+        );
+    \endverbatim
+
+    \table
+        Function              | Entry read                  | Returns
+        readNumberOrAutomatic | a number or automatic       | true if automatic or missing
+        readChoice            | one of two words (default)  | true for the first word
+    \endtable
+    Anything else is a FatalIOError naming the dictionary and the entry.
+
 SourceFiles
     dictionaryTools.C
 

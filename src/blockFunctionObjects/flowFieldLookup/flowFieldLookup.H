@@ -33,6 +33,28 @@ Description
         alpha    | name of the solid fraction, or none   | no       | alpha.solid
     \endtable
 
+Usage
+    The entries go in the dictionary of PkSGS or strainRateStatistics, e.g.
+    \verbatim
+    PkSGS1
+    {
+        type    PkSGS;
+        libs    ("libblockFunctionObjects.so");
+        U       U;
+        nut     nut;            // given explicitly: must exist
+        alpha   none;           // no solid fraction: every cell fluid
+    }
+    \endverbatim
+
+    In code:
+    \verbatim
+    flowFieldLookup fields(name(), mesh);
+    fields.read(dict);
+    const tmp<volSymmTensorField> S = fields.S();
+    const volScalarField* nutPtr = fields.nutPtr();    // nullptr: laminar
+    const tmp<scalarField> w = fields.fluidWeight();   // 1 - phi
+    \endverbatim
+
 SourceFiles
     flowFieldLookup.C
 
