@@ -23,13 +23,9 @@ import glob
 import os
 import sys
 import numpy as np
-from regressionTools import read_internal_field, read_table, check, \
-    report, failures
 
-# the band sets of a PkSGS table, read as tools/plotBlockSettling.py reads them
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                '..', '..', '..', 'tools'))
-from plotBlockSettling import read_segments     # noqa: E402
+import blockTables
+from regressionTools import read_internal_field, check, report, failures
 
 NX, NY, DX, DEPTH = 24, 16, 1.0 / 16, 0.0625
 N = NX * NY
@@ -60,12 +56,20 @@ def bins(P, w, edges):
 
 
 def table(case, name, fname):
+    """The Table (tools/blockTables.py) postProcessing/name/*/fname."""
     paths = glob.glob(os.path.join(case, 'postProcessing', name, '*', fname))
     if len(paths) != 1:
         failures.append('table ' + name)
         print('FAIL: table %s/%s not found (or several)' % (name, fname))
-        return None, np.zeros((0, 1)), []
-    return read_table(paths[0])
+        return blockTables.Table(['Time'], [])
+    return blockTables.read(paths[0])
+
+
+def fractions(t):
+    """The columns of a distribution table but Time (below, bands, above),
+    rows x columns."""
+    a = t.array()
+    return a[:, [t.index(n) for n in t.names if n != 'Time']]
 
 
 def edges_of(header):
@@ -78,23 +82,23 @@ def edges_of(header):
 def segments(case, name):
     paths = glob.glob(os.path.join(case, 'postProcessing', name, '*',
                                    'PkSGSDistribution.dat'))
-    return read_segments(paths[0]) if len(paths) == 1 else []
+    return blockTables.parts(paths[0]) if len(paths) == 1 else []
 
 
 def row_and_edges(parts, t):
-    """The row at time t and the band edges it uses."""
-    for edges, rows in parts:
-        i = np.argmin(abs(rows[:, 0] - t))
-        if abs(rows[i, 0] - t) < 1e-9:
-            return rows[i], edges
+    """The fractions at time t and the band edges they use."""
+    for edges, part in parts:
+        i = np.argmin(abs(part['Time'] - t))
+        if abs(part['Time'][i] - t) < 1e-9:
+            return fractions(part)[i], edges
     raise RuntimeError('no row at t = %g' % t)
 
 
-def row_at(rows, t):
-    i = np.argmin(abs(rows[:, 0] - t))
-    if abs(rows[i, 0] - t) > 1e-9:
+def row_at(table, t):
+    i = np.argmin(abs(table['Time'] - t))
+    if abs(table['Time'][i] - t) > 1e-9:
         raise RuntimeError('no row at t = %g' % t)
-    return rows[i]
+    return table.records()[i]
 
 
 def check_times(case, tag=''):
@@ -104,7 +108,7 @@ def check_times(case, tag=''):
                    if os.path.isfile(os.path.join(case, d, 'PkSGS')))
     check(tag + 'number of written times with PkSGS', len(times), 2, 2)
 
-    _, stat, _ = table(case, 'strainRate1', 'strainRateStatistics.dat')
+    stat = table(case, 'strainRate1', 'strainRateStatistics.dat')
     check(tag + 'strainRate1 rows (one per time step)', len(stat), 20, 20)
 
     for t in times:
@@ -121,20 +125,20 @@ def check_times(case, tag=''):
 
         magS = np.sqrt(2 * SS)
         row = row_at(stat, float(t))
-        check(t_ + ' fluidVolume', row[1] / (N * V) - 1, -TOL, TOL)
-        check(t_ + ' mean|S| rel. error', row[2] / magS.mean() - 1,
+        check(t_ + ' fluidVolume', row['fluidVolume'] / (N * V) - 1, -TOL, TOL)
+        check(t_ + ' mean|S| rel. error', row['mean(magS)'] / magS.mean() - 1,
               -TOL, TOL)
-        check(t_ + ' max|S| rel. error', row[3] / magS.max() - 1,
+        check(t_ + ' max|S| rel. error', row['max(magS)'] / magS.max() - 1,
               -TOL, TOL)
-        check(t_ + ' mean nut rel. error', row[4] / nut.mean() - 1,
+        check(t_ + ' mean nut rel. error', row['mean(nut)'] / nut.mean() - 1,
               -TOL, TOL)
-        check(t_ + ' mean P rel. error', row[5] / Pref.mean() - 1,
+        check(t_ + ' mean P rel. error', row['mean(PkSGS)'] / Pref.mean() - 1,
               -TOL, TOL)
 
         for name in ('PkSGS1', 'PkSGSgrowing'):
             row, edges = row_and_edges(segments(case, name), float(t))
             check('%s %s distribution vs independent binning' % (t_, name),
-                  np.max(abs(row[1:] - bins(P, np.ones(N), edges))), 0, 1e-12)
+                  np.max(abs(row - bins(P, np.ones(N), edges))), 0, 1e-12)
     return times, stat
 
 
@@ -145,12 +149,12 @@ def main(case):
     for name, headroom, decades in (('PkSGS1', 10, 4),
                                     ('PkSGSgrowing', 1.05, 3)):
         parts = segments(case, name)
-        allRows = np.vstack([r for _, r in parts])
+        allRows = np.vstack([fractions(r) for _, r in parts])
         check(name + ' rows (one per time step)', len(allRows), 20, 20)
         check(name + ' max |row sum - 1|',
-              np.max(abs(allRows[:, 1:].sum(axis=1) - 1)), 0, 1e-12)
+              np.max(abs(allRows.sum(axis=1) - 1)), 0, 1e-12)
         check(name + ' max fraction above the automatic max',
-              np.max(allRows[:, -1]), 0, 0)
+              max(np.max(r['above']) for _, r in parts), 0, 0)
         check(name + ' band sets (P_max grows 11x)', len(parts),
               2 if headroom == 10 else 5, 2 if headroom == 10 else 20)
         for edges, _ in parts:
@@ -159,30 +163,32 @@ def main(case):
                 check(name + ' edges max/min = 10^decades', ratio, 0, 0)
 
     # The ready-made includes etc/caseDicts/lesStatistics, nearBedVelocity
-    _, rows, _ = table(case, 'PkSGS', 'PkSGSDistribution.dat')
+    rows = table(case, 'PkSGS', 'PkSGSDistribution.dat')
     check('lesStatistics PkSGS rows', len(rows), 20, 20)
     if len(rows):
         check('lesStatistics PkSGS max |row sum - 1|',
-              np.max(abs(rows[:, 1:].sum(axis=1) - 1)), 0, 1e-12)
-    _, rows, _ = table(case, 'strainRate', 'strainRateStatistics.dat')
+              np.max(abs(fractions(rows).sum(axis=1) - 1)), 0, 1e-12)
+    rows = table(case, 'strainRate', 'strainRateStatistics.dat')
     check('lesStatistics strainRate rows', len(rows), 20, 20)
     if len(rows) and len(stat):
         check('lesStatistics strainRate = strainRate1',
-              np.max(abs(rows - stat)), 0, 0)
+              np.max(abs(rows.array() - stat.array())), 0, 0)
     for t in times:
         path = os.path.join(case, 'postProcessing', 'nearBed', t,
                             'nearBed_U.xy')
         if not os.path.isfile(path):
             check('nearBed sample file at t=' + t, 0, 1, 1)
             continue
-        line = np.loadtxt(path)
+        # OpenFOAM's raw sample set: no header line
+        line = blockTables.read(path, names=['x', 'y', 'z', 'U_x', 'U_y', 'U_z'])
         U = read_internal_field(os.path.join(case, t, 'U'), N)
         row1 = U[NX:2 * NX]                     # cells of row j = 1
         check('nearBed t=%s points' % t, len(line), NX, NX)
         check('nearBed t=%s max|x - cell centre|' % t,
-              np.max(abs(line[:, 0] - (np.arange(NX) + 0.5) * DX)), 0, 1e-12)
+              np.max(abs(line['x'] - (np.arange(NX) + 0.5) * DX)), 0, 1e-12)
         check('nearBed t=%s max|U - cell U| (cell interpolation)' % t,
-              np.max(abs(line[:, 3:5] - row1[:, :2])), 0, 1e-12)
+              max(np.max(abs(line['U_x'] - row1[:, 0])),
+                  np.max(abs(line['U_y'] - row1[:, 1]))), 0, 1e-12)
 
     # Post-processing pass with a solid fraction and a cellZone
     t = times[-1]
@@ -195,52 +201,56 @@ def main(case):
 
     for name, w, n in [('PkSGSvolume', V * (1 - phi), 8),
                        ('PkSGSexclude', (phi < 0.5).astype(float), 10)]:
-        _, rows, head = table(case, name, 'PkSGSDistribution.dat')
+        rows = table(case, name, 'PkSGSDistribution.dat')
         if not len(rows):
             continue
-        e = edges_of(head)
+        e = edges_of(rows.comments)
+        last = fractions(rows)[-1]
         check(name + ' number of bands', len(e) - 1, n, n)
-        check(name + ' |row sum - 1|', abs(rows[-1, 1:].sum() - 1), 0, 1e-12)
+        check(name + ' |row sum - 1|', abs(last.sum() - 1), 0, 1e-12)
         check(name + ' vs independent binning',
-              np.max(abs(rows[-1, 1:] - bins(P, w, e))), 0, 1e-12)
+              np.max(abs(last - bins(P, w, e))), 0, 1e-12)
 
     w = 1 - phi
-    _, rows, _ = table(case, 'strainRateFluid', 'strainRateStatistics.dat')
+    rows = table(case, 'strainRateFluid', 'strainRateStatistics.dat')
     if len(rows):
+        last = rows.last()
         check('fluid-weighted fluidVolume rel. error',
-              rows[-1, 1] / (V * w.sum()) - 1, -TOL, TOL)
+              last['fluidVolume'] / (V * w.sum()) - 1, -TOL, TOL)
         check('fluid-weighted mean|S| rel. error',
-              rows[-1, 2] / (np.sum(w * magS) / w.sum()) - 1, -TOL, TOL)
+              last['mean(magS)'] / (np.sum(w * magS) / w.sum()) - 1, -TOL, TOL)
         check('fluid-weighted mean nut rel. error',
-              rows[-1, 4] / (np.sum(w * nut) / w.sum()) - 1, -TOL, TOL)
+              last['mean(nut)'] / (np.sum(w * nut) / w.sum()) - 1, -TOL, TOL)
         check('fluid-weighted mean|S| differs from the plain mean',
-              abs(rows[-1, 2] / magS.mean() - 1), 1e-3, 1)
+              abs(last['mean(magS)'] / magS.mean() - 1), 1e-3, 1)
 
     # Laminar run: no nut field
     lam = os.path.join(case, 'laminar')
-    names, rows, head = table(lam, 'PkSGS1', 'PkSGSDistribution.dat')
+    rows = table(lam, 'PkSGS1', 'PkSGSDistribution.dat')
     check('laminar: PkSGS rows (5 steps)', len(rows), 5, 5)
     if len(rows):
-        check('laminar: PkSGS columns Time below', len(names), 2, 2)
-        check('laminar: all weight below', np.min(rows[:, 1]), 1, 1)
+        check('laminar: PkSGS columns Time below', len(rows.names), 2, 2)
+        check('laminar: all weight below', np.min(rows['below']), 1, 1)
         check('laminar: header says no bands',
-              float(any('no automatic bands' in h for h in head)), 1, 1)
-    _, rows, _ = table(lam, 'strainRate1', 'strainRateStatistics.dat')
+              float(any('no automatic bands' in h for h in rows.comments)), 1, 1)
+    rows = table(lam, 'strainRate1', 'strainRateStatistics.dat')
     if len(rows):
-        check('laminar: mean nut, mean P', np.max(abs(rows[:, 4:6])), 0, 0)
-        check('laminar: mean|S| > 0', np.min(rows[:, 2]), 0.1, 100)
+        check('laminar: mean nut, mean P',
+              max(np.max(abs(rows['mean(nut)'])), np.max(abs(rows['mean(PkSGS)']))), 0, 0)
+        check('laminar: mean|S| > 0', np.min(rows['mean(magS)']), 0.1, 100)
 
     i, j = np.meshgrid(np.arange(NX), np.arange(NY))
     x, y = ((i.ravel() + 0.5) * DX, (j.ravel() + 0.5) * DX)
     zone = (x > 0.3) & (x < 0.9) & (y > 0.2) & (y < 0.7)
-    _, rows, _ = table(case, 'strainRateZone', 'strainRateStatistics.dat')
+    rows = table(case, 'strainRateZone', 'strainRateStatistics.dat')
     if len(rows):
+        last = rows.last()
         check('cellZone volume rel. error',
-              rows[-1, 1] / (V * zone.sum()) - 1, -TOL, TOL)
+              last['fluidVolume'] / (V * zone.sum()) - 1, -TOL, TOL)
         check('cellZone mean|S| rel. error',
-              rows[-1, 2] / magS[zone].mean() - 1, -TOL, TOL)
+              last['mean(magS)'] / magS[zone].mean() - 1, -TOL, TOL)
         check('cellZone max|S| rel. error',
-              rows[-1, 3] / magS[zone].max() - 1, -TOL, TOL)
+              last['max(magS)'] / magS[zone].max() - 1, -TOL, TOL)
 
     return report('checks')
 

@@ -2,19 +2,17 @@
 and the power of a known sinusoid, and it makes readable PNGs of the
 LES figures (spectrum, pksgs, nearbed) from the case's tables.
 
-Usage: checkPlots.py <case dir> <tools dir>; exit 0 when all checks pass."""
+Usage: checkPlots.py <case dir> (tools/ on PYTHONPATH); exit 0 when all checks pass."""
 import os
 import subprocess
 import sys
 import numpy as np
 
-case, tools = sys.argv[1], sys.argv[2]
-sys.path.insert(0, tools)
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import plotBlockSettling as pbs     # noqa: E402
-from regressionTools import check, report     # noqa: E402
+import plotBlockSettling as pbs
+from regressionTools import check, report
 
-
+case = sys.argv[1]
+tools = os.path.dirname(os.path.abspath(pbs.__file__))
 
 # Sinusoid of amplitude a at f0 plus a mean: PSD peak at f0, and the
 # integral of the PSD = variance a^2/2 (Parseval, Hann window normalised)

@@ -21,9 +21,8 @@ import os
 import sys
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                '..', 'functionObjectsLES'))
-from regressionTools import read_table, check, report   # noqa: E402
+import blockTables
+from regressionTools import read_table, check, report
 
 R, A, DEPTH = 0.005, 0.01, 0.01
 RHO_P, RHO_L, G = 2300.0, 1000.0, 9.81
@@ -74,10 +73,11 @@ def main(case):
     check('element lines in the header (7 plates x 4)', len(elements), 28, 28)
 
     b = rows[:, col['block']]
-    check('rows per time = 7 blocks', len(rows) / len(np.unique(rows[:, 0])),
+    tk = rows[:, col['Time']]
+    check('rows per time = 7 blocks', len(rows) / len(np.unique(tk)),
           7, 7)
     p = rows[b == PLATE]
-    t = p[:, 0]
+    t = p[:, col['Time']]
     check('plate rows (one per step)', len(p), 50, 50)
     xe = X0[0] + V0[0] * t
     ye = X0[1] + V0[1] * t - 0.5 * G * t * t
@@ -107,14 +107,14 @@ def main(case):
     # blockSystem's own table
     bpath = one(case, 'blocks/*/blockState.dat')
     if bpath is not None:
-        bs = np.loadtxt(bpath, comments='#', ndmin=2)
+        bs = blockTables.read(bpath)
         nmatch, dx, da = 0, 0.0, 0.0
-        for r in bs:
-            m = rows[(abs(rows[:, 0] - r[0]) < 1e-12) & (b == r[1])]
+        for r in bs.records():
+            m = rows[(abs(tk - r.time) < 1e-12) & (b == r.block)]
             if len(m):
                 nmatch += 1
-                dx = max(dx, np.max(abs(m[0, col['x']:col['x'] + 2] - r[2:4])))
-                da = max(da, abs(((m[0, col['angle']] - r[5]) + 180) % 360 - 180))
+                dx = max(dx, np.max(abs(m[0, [col['x'], col['y']]] - [r.x, r.y])))
+                da = max(da, abs(((m[0, col['angle']] - r.angle) + 180) % 360 - 180))
         check('rows matched with blockState.dat', nmatch, 7, len(bs))
         check('max|x - blockState x| [m]', dx, 0, 1e-9)
         check('max|angle - blockState angle| (mod 360) [deg]', da, 0, 1e-6)
@@ -127,12 +127,12 @@ def main(case):
     dcol = {n: i for i, n in enumerate(dn)}
     check('depositProfile rows (every 5 steps)', len(drows), 10, 10)
     last = drows[-1]
-    tl = last[0]
+    tl = last[dcol['Time']]
     check('nBlocks', last[dcol['nBlocks']], 7, 7)
     check('nAtRest (the flying plate is not)', last[dcol['nAtRest']], 6, 6)
     check('nInMound', last[dcol['nInMound']], 6, 6)
     # element circles of the pile at the last time, from the table
-    pile = rows[(abs(rows[:, 0] - tl) < 1e-12) & (b < PLATE)]
+    pile = rows[(abs(tk - tl) < 1e-12) & (b < PLATE)]
     cx, cy = [], []
     for r in pile:
         a = np.radians(r[col['angle']])
@@ -181,12 +181,12 @@ def main(case):
         if not os.path.isfile(ppath):
             check('profile.dat at t = ' + tdir, 0, 1, 1)
             continue
-        prof = np.loadtxt(ppath, comments='#', ndmin=2)
-        row = drows[np.argmin(abs(drows[:, 0] - float(tdir)))]
+        prof = blockTables.read(ppath)
+        row = drows[np.argmin(abs(drows[:, dcol['Time']] - float(tdir)))]
         check('profile.dat t=%s: max H - peakHeight' % tdir,
-              np.max(prof[:, 1]) - row[dcol['peakHeight']], -1e-12, 1e-12)
+              np.max(prof['H']) - row[dcol['peakHeight']], -1e-12, 1e-12)
         check('profile.dat t=%s: HStar = H/L' % tdir,
-              np.max(abs(prof[:, 3] - prof[:, 1] / L)), 0, 1e-12)
+              np.max(abs(prof['HStar'] - prof['H'] / L)), 0, 1e-12)
     return report('checks')
 
 

@@ -8,17 +8,14 @@ the header's scales use the sphere union's volume, W = (rho_p - rho_l) |g|
 the scales.  Then the tilt figure of tools/plotBlockSettling.py (3D tilt
 = 2 acos|qw|) must equal th.
 
-Usage: check3D.py <case dir> <tools dir>; exit 0 when all checks pass."""
+Usage: check3D.py <case dir> (tools/ on PYTHONPATH); exit 0 when all checks pass."""
 import glob
 import os
 import sys
 import numpy as np
 
-here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, '..', 'functionObjectsLES'))
-sys.path.insert(0, sys.argv[2])
-from regressionTools import read_table, check, report   # noqa: E402
-import plotBlockSettling as pbs                         # noqa: E402
+from regressionTools import read_table, check, report
+import plotBlockSettling as pbs
 
 R, A = 0.005, 0.01
 RHO_P, RHO_L, G = 2300.0, 1000.0, 9.81
@@ -54,7 +51,7 @@ check('header U / sqrt((rho_p/rho_l - 1) g L) - 1', hv.get('U', 0) / U - 1,
 check('header W / (submerged weight of 4 spheres) - 1',
       hv.get('W', 0) / W - 1, -2e-3, 2e-3)
 
-t = rows[:, 0]
+t = rows[:, col['Time']]
 check('rows (one per step)', len(rows), 50, 50)
 gvec = np.array([0, -G, 0])
 xe = X0[None, :] + V0[None, :] * t[:, None] + 0.5 * gvec[None, :] * t[:, None] ** 2

@@ -12,11 +12,9 @@ import os
 import sys
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, '..', 'functionObjectsLES'))
-from regressionTools import read_table, check, report   # noqa: E402
-sys.path.insert(0, HERE)                 # this folder's check.py first
-import check as base                                     # noqa: E402
+from regressionTools import read_table, check, report
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import check as base                     # this folder's check.py  # noqa: E402
 one, X0, ANGLE0, PLATE, G = base.one, base.X0, base.ANGLE0, base.PLATE, base.G
 
 T_RELEASE = 0.02
@@ -29,7 +27,7 @@ def main(case):
     names, rows, _ = read_table(path)
     col = {n: i for i, n in enumerate(names)}
     p = rows[rows[:, col['block']] == PLATE]
-    t = p[:, 0]
+    t = p[:, col['Time']]
     held = t < T_RELEASE - 1e-9
     check('plate rows held (t < 0.02, one per step)', held.sum(), 19, 20)
     check('held: max|x - x0| + |y - y0| [m]',
@@ -53,7 +51,7 @@ def main(case):
         dn, drows, _ = read_table(dpath)
         dcol = {n: i for i, n in enumerate(dn)}
         check('depositProfile rows', len(drows), 10, 10)
-        h = drows[:, 0] <= T_RELEASE + 1e-9
+        h = drows[:, dcol['Time']] <= T_RELEASE + 1e-9
         check('rows while held', h.sum(), 4, 4)
         check('nAtRest - 6 while held (the held plate, v = 0, not counted)',
               np.max(abs(drows[h, dcol['nAtRest']] - 6)), 0, 0)

@@ -1,9 +1,12 @@
-"""Helpers of this regression check: minimal readers for the ASCII OpenFOAM
+"""Helpers of the functionObjects checks (tests/regression/functionObjects):
+minimal readers for the ASCII OpenFOAM
 files it uses (fields with a nonuniform or uniform internalField;
 postProcessing tables) and the check/report of a number against its allowed
 range."""
 import re
 import numpy as np
+
+import blockTables
 
 
 def read_internal_field(path, ncells):
@@ -38,21 +41,10 @@ def read_internal_field(path, ncells):
 
 
 def read_table(path):
-    """A postProcessing table: (column names, rows as 2D array, header
-    lines)."""
-    header, rows, names = [], [], None
-    for line in open(path):
-        if line.startswith('#'):
-            header.append(line[1:].strip())
-            continue
-        if line.strip():
-            rows.append([float(x) for x in line.split()])
-    # the last header line holds the column names (tab separated)
-    for h in reversed(header):
-        if h.startswith('Time'):
-            names = h.split()
-            break
-    return names, np.array(rows), header
+    """A postProcessing table (tools/blockTables.py): (column names, rows as
+    2D array, header lines)."""
+    t = blockTables.read(path)
+    return t.names, t.array(), t.comments
 
 
 def write_field(path, name, cls, dims, values, boundary):
