@@ -163,6 +163,9 @@ def read(path, names=None):
     elif rows and len(names) != width:
         raise MissingData('%s: %d columns, %d names given'
                           % (path, width, len(names)))
+    # TRANSITION (removed when the new blockSystem table lands)
+    names = [{'omegax': 'omega_x', 'omegay': 'omega_y',
+              'omegaz': 'omega_z'}.get(n, n) for n in names or []] or None
     return Table(names, rows, header, comments, path)
 
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks of the dry-DEM regression (tests/regression/demOnly/Allrun).
+"""Checks of the dry-DEM regression (tests/regression/dem/pile/Allrun).
 
 Each check reads the block table postProcessing/blocks/<t0>/blockState.dat
 of a case run by clumpDEMFoam and compares with an analytic value, printing
@@ -11,6 +11,8 @@ PASS/FAIL lines that name the quantity, its value and the allowed range.
     check.py oblique  case R vn vt mu e nDim
     check.py pile     case xmin xmax ymin ymax R rho E nu scale depth V nEl
     check.py restart  caseA caseB time
+    check.py lShape   case
+    check.py listedWalls case
 
 The analytic values (method.md section 5), for a contact of an element of
 radius R with a rigid wall (R* = R, m* = m, E* = scale E/(1 - nu^2)):
@@ -30,6 +32,8 @@ import sys
 
 import numpy as np
 
+import blockTables
+
 failures = 0
 
 
@@ -44,30 +48,42 @@ def report(name, value, lo, hi):
     return ok
 
 
+class Rows(object):
+    """The rows of one block (2D array a) with the table's column names"""
+
+    def __init__(self, names, a):
+        self.names, self.a = names, a
+
+    def col(self, *names):
+        idx = [self.names.index(n) for n in names]
+        return self.a[:, idx[0]] if len(idx) == 1 else self.a[:, idx]
+
+
 def table(case):
-    """Rows of the block table, sorted by time: dict block -> 2D array"""
+    """Rows of the block table (every postProcessing/blocks/<t>/
+    blockState.dat, all rows), sorted by time: dict block -> Rows"""
     files = sorted(glob.glob(os.path.join(case, "postProcessing", "blocks",
                                           "*", "blockState.dat")))
     if not files:
         print("FAIL no block table in %s" % case)
         sys.exit(1)
-    rows = []
-    for f in files:
-        rows.extend(np.atleast_2d(np.loadtxt(f, comments="#")))
-    data = np.array(rows)
+    tables = [blockTables.read(f) for f in files]
+    names = tables[0].names
+    data = np.array([r for t in tables for r in t.rows])
+    time, block = names.index("time"), names.index("block")
     out = {}
-    for b in np.unique(data[:, 1]).astype(int):
-        d = data[data[:, 1] == b]
-        d = d[np.argsort(d[:, 0], kind="stable")]
-        out[b] = d
+    for b in np.unique(data[:, block]).astype(int):
+        d = data[data[:, block] == b]
+        d = d[np.argsort(d[:, time], kind="stable")]
+        out[b] = Rows(names, d)
     return out
 
 
 def columns(d, nDim):
     """time, x (n x 3), v (n x 3), omega (n x 3), angle or quaternion"""
-    if nDim == 2:
-        return d[:, 0], d[:, 2:5], d[:, 6:9], d[:, 9:12], d[:, 5]
-    return d[:, 0], d[:, 2:5], d[:, 9:12], d[:, 12:15], d[:, 5:9]
+    rotation = ("angle",) if nDim == 2 else ("qw", "qx", "qy", "qz")
+    return (d.col("time"), d.col("x", "y", "z"), d.col("vx", "vy", "vz"),
+            d.col("omega_x", "omega_y", "omega_z"), d.col(*rotation))
 
 
 def noTension(zeta, n=20000):
@@ -201,7 +217,7 @@ def checkPile(case, xmin, xmax, ymin, ymax, R, rho, E, nu, scale, depth, V,
     exceeds W/k of the softest contact (element-element of two blocks of
     nEl touching elements, the Hertz-matched linear spring at V)"""
     tab = table(case)
-    tEnd = max(d[-1, 0] for d in tab.values())
+    tEnd = max(d.col("time")[-1] for d in tab.values())
     vMax = 0
     mTot = 0
     lo = np.array([xmin, ymin])
@@ -247,12 +263,29 @@ def checkRestart(caseA, caseB, time):
     ta, tb = table(caseA), table(caseB)
     diff = 0
     for b in ta:
-        ra = ta[b][np.isclose(ta[b][:, 0], float(time))][-1]
-        rb = tb[b][np.isclose(tb[b][:, 0], float(time))][-1]
-        diff = max(diff, np.abs(ra[1:] - rb[1:]).max())
+        ra = ta[b].a[np.isclose(ta[b].col("time"), float(time))][-1]
+        rb = tb[b].a[np.isclose(tb[b].col("time"), float(time))][-1]
+        other = [i for i, n in enumerate(ta[b].names) if n != "time"]
+        diff = max(diff, np.abs(ra[other] - rb[other]).max())
     report("%s vs %s: largest difference of the block rows at %s"
            % (caseB, caseA, time),
            diff, 0, 0)
+
+
+def checkLShape(case):
+    """the disc at rest on the floor: y = radius less the static overlap"""
+    y = table(case)[0].col("y")[-1]
+    report("lShape: resting disc centre height [m]", y, 0.005*0.99, 0.005)
+
+
+def checkListedWalls(case):
+    """the free disc on the listed floor, the fixed one where it was"""
+    tab = table(case)
+    report("listedWalls: resting disc centre height [m]",
+           tab[0].col("y")[-1], 0.055 - 0.005*0.01, 0.055)
+    x = tab[1].col("x", "y", "z")
+    report("listedWalls: fixed disc displacement [m]",
+           abs(x[-1] - x[0]).max(), 0, 0)
 
 
 if __name__ == "__main__":
@@ -270,6 +303,10 @@ if __name__ == "__main__":
         checkPile(args[0], *map(float, args[1:13]))
     elif cmd == "restart":
         checkRestart(*args[:3])
+    elif cmd == "lShape":
+        checkLShape(args[0])
+    elif cmd == "listedWalls":
+        checkListedWalls(args[0])
     else:
         print("unknown check " + cmd)
         sys.exit(2)
