@@ -1,3 +1,6 @@
+// Mixture face mass flux of the step
+rhoPhi = fvc::interpolate(rho)*phi;
+
 // Mixture momentum, conservative variable-density form (interFoam style):
 // ddt(rho, U) + div(rhoPhi, U) - div(muEff dev2(grad U^T)) - lapl(muEff, U)
 //   = -grad p_rgh - (g.h) grad rho + fContact          (all face based)

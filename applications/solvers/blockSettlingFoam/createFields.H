@@ -51,9 +51,26 @@ autoPtr<incompressible::turbulenceModel> turbulence
 #include "readhRef.H"
 #include "gh.H"
 
-// The DEM and the coupling (solid fraction of the initial positions)
+// Face-to-cell reconstruction (fvc::reconstruct) with its per-cell inverse
+// tensor computed once: the mesh is fixed
+const faceReconstruction faceReconstruct(mesh);
+
+// The DEM and the coupling (solid fraction of the initial positions);
+// muSolid's default is the liquid's dynamic viscosity
 blockSystem blocks(mesh);
-blockCoupling coupling(mesh, blocks);
+blockCoupling coupling
+(
+    mesh,
+    blocks,
+    rhoLiquid*dimensionedScalar
+    (
+        "nu",
+        dimViscosity,
+        gAverage(laminarTransport.nu()().primitiveField())
+    ),
+    faceReconstruct,
+    p_rgh
+);
 const volScalarField& alphaSolid = coupling.alpha();
 
 // Mixture density and viscosity, eq. (5)
@@ -128,44 +145,5 @@ if (p_rgh.needReference())
 }
 
 mesh.setFluxRequired(p_rgh.name());
-mesh.setFluxRequired("pcorr");
-
-// Boundary types of the flux-correction potential of the rigid correction
-wordList pcorrTypes
-(
-    p_rgh.boundaryField().size(),
-    zeroGradientFvPatchScalarField::typeName
-);
-forAll(p_rgh.boundaryField(), patchi)
-{
-    if (p_rgh.boundaryField()[patchi].fixesValue())
-    {
-        pcorrTypes[patchi] = fixedValueFvPatchScalarField::typeName;
-    }
-}
-
-// The flux-correction potential itself, kept from step to step as the
-// initial guess of the next re-projection (the blocks move by a fraction of
-// a cell per step, so it changes little) and written with the fields, so
-// that a restart starts its first re-projection from the same guess
-volScalarField pcorr
-(
-    IOobject
-    (
-        "pcorr",
-        runTime.timeName(),
-        mesh,
-        IOobject::READ_IF_PRESENT,
-        IOobject::AUTO_WRITE
-    ),
-    mesh,
-    dimensionedScalar(p_rgh.dimensions(), Zero),
-    pcorrTypes
-);
-
-
-// Face-to-cell reconstruction (fvc::reconstruct) with its per-cell inverse
-// tensor computed once: the mesh is fixed
-const faceReconstruction faceReconstruct(mesh);
 
 #include "createFvOptions.H"

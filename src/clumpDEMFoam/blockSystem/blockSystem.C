@@ -178,6 +178,7 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
     depth_(1),
     zMid_(0),
     cpuTime_(0),
+    restarted_(false),
     startTimeName_(mesh.time().timeName()),
     vtk_
     (
@@ -226,7 +227,8 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
     }
     blockNames_ = builder.blockNames();
 
-    const bool restarted = readState();
+    restarted_ = readState();
+    const bool restarted = restarted_;
 
     Info<< "blockSystem: " << world_->nBlocks() << " blocks, "
         << (nDim_ == 2 ? "2D (depth " : "3D") ;

@@ -33,12 +33,18 @@ Description
       full precision, contact histories) for restarts;
     - <case>/VTK/blocks/blocks_<timeIndex>.vtp and blocks.vtp.series
       (blockVTKWriter.H);
-    - one row per block in postProcessing/blocks/<startTime>/blockState.dat:
-        time block x y z angle vx vy vz wx wy wz Fcx Fcy Fcz Fex Fey Fez
+    - the blocks' table, postProcessing/blocks/<startTime>/blockState.dat,
+      one row per block each time writeTable() is called (blockSettlingFoam:
+      every time step), after one header line of column names:
+        time block x y z angle vx vy vz omega_x omega_y omega_z
+        Fhydro_x Fhydro_y Fhydro_z Thydro_x Thydro_y Thydro_z
+        Fcontact_x Fcontact_y Fcontact_z Tcontact_x Tcontact_y Tcontact_z
       in 2D (angle about z in degrees, continuous: whole turns are counted),
-      and qw qx qy qz instead of angle in 3D.  fContact is the mean contact
-      force of the last advance(), fExt the external (fluid) force held over
-      it.
+      with qw qx qy qz instead of angle in 3D. Fhydro, Thydro are the
+      external (hydrodynamic) force and torque held over the last advance()
+      (zero without a flow), Fcontact, Tcontact the mean contact force and
+      torque of the last advance(). tools/blockTables.py reads it by column
+      name.
     writeOutput() writes the VTK and table rows at any time (e.g. the initial
     state); writeTable() the table rows only (once per time index).
 
@@ -160,6 +166,9 @@ class blockSystem
         //- CPU time of the last advance [s]
         scalar cpuTime_;
 
+        //- The state was restored from the start time's blockState
+        bool restarted_;
+
         //- Time name of the start, for postProcessing/blocks/<startTime>
         word startTimeName_;
 
@@ -227,6 +236,10 @@ public:
 
             //- The DEM walls: mesh wall planes, then blockProperties' walls
             const std::vector<clumpDEM::wall>& walls() const { return walls_; }
+
+            //- True if the state was restored from the start time's
+            //  uniform/blockState (a restart)
+            bool restarted() const { return restarted_; }
 
             //- Names of the blocks as given in blockProperties
             const std::vector<std::string>& blockNames() const

@@ -91,14 +91,12 @@ void Foam::blockSystem::writeTable() const
         mkDir(dir);
         table_.reset(new std::ofstream(dir/"blockState.dat"));
         std::ofstream& os = *table_;
-        os  << "# blockSystem: state of every block at the written times"
-            << nl << "# " << (nDim_ == 2 ? "2D, angle about z [deg]" : "3D")
-            << "; fContact: mean contact force of the last advance,"
-            << " fExt: external force held over it" << nl
-            << "# time block x y z "
+        os  << "# time block x y z "
             << (nDim_ == 2 ? "angle" : "qw qx qy qz")
-            << " vx vy vz omegax omegay omegaz"
-            << " fContactx fContacty fContactz fExtx fExty fExtz" << nl;
+            << " vx vy vz omega_x omega_y omega_z"
+            << " Fhydro_x Fhydro_y Fhydro_z Thydro_x Thydro_y Thydro_z"
+            << " Fcontact_x Fcontact_y Fcontact_z"
+            << " Tcontact_x Tcontact_y Tcontact_z" << nl;
         os << std::setprecision(std::numeric_limits<double>::max_digits10);
     }
 
@@ -125,8 +123,10 @@ void Foam::blockSystem::writeTable() const
         }
         put(k.v);
         put(k.omega);
-        put(k.fContact);
         put(k.fExt);
+        put(k.tExt);
+        put(k.fContact);
+        put(k.tContact);
         os << '\n';
     }
     os.flush();

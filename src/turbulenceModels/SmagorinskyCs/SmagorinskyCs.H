@@ -1,5 +1,5 @@
 /*---------------------------------------------------------------------------*\
-  blockSettling project: src/blockCoupling
+  blockSettling project: src/turbulenceModels
 -------------------------------------------------------------------------------
 Class
     Foam::LESModels::SmagorinskyCs

@@ -1,5 +1,5 @@
 /*---------------------------------------------------------------------------*\
-  blockSettling project: src/blockCoupling
+  blockSettling project: src/turbulenceModels
 
 Description
     Run-time selection of SmagorinskyCs for incompressible turbulence

@@ -1,8 +1,8 @@
 /*---------------------------------------------------------------------------*\
-  blockSettling project: tests/unit/blockCouplingSmagorinskyCs
+  blockSettling project: tests/unit/turbulenceModelsSmagorinskyCs
 
 Description
-    Unit tests of the SmagorinskyCs LES model (src/blockCoupling), selected at
+    Unit tests of the SmagorinskyCs LES model (src/turbulenceModels), selected at
     run time through incompressible::turbulenceModel::New like a solver does,
     on a uniform simple shear U = (gamma y, 0, 0) of a 2D mesh:
     - nu_t = (Cs Delta)^2 (2 S:S)^(1/2) = (Cs h)^2 gamma (paper eq. 4) with
