@@ -1,0 +1,167 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling project: src/blockCoupling
+\*---------------------------------------------------------------------------*/
+
+#include "contactBodyForce.H"
+#include "clumpDEMFoamTools.H"
+#include "fvc.H"
+#include "zeroGradientFvPatchFields.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::contactBodyForce::contactBodyForce
+(
+    const fvMesh& mesh,
+    const clumpDEM::world& world,
+    const blockCoverage& coverage,
+    const blockMotion& motion,
+    const bool enabled
+)
+:
+    mesh_(mesh),
+    world_(world),
+    coverage_(coverage),
+    motion_(motion),
+    enabled_(enabled),
+    rhoSolidA_
+    (
+        IOobject
+        (
+            "rhoSolidA",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimForce/dimVolume, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    rhoSolidAx_
+    (
+        IOobject
+        (
+            "rhoSolidAx",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimForce/dimArea, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    fRotation_
+    (
+        IOobject
+        (
+            "fContactRotation",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimForce/dimVolume, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    force_
+    (
+        IOobject
+        (
+            "fContactf",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimForce/dimVolume, Zero)
+    ),
+    active_(true)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::contactBodyForce::update()
+{
+    const label nB = world_.nBlocks();
+
+    // No contact force on any block (nothing touches, or the option is
+    // off): the body force is zero, skip the face-field work
+    bool anyContact = false;
+    if (enabled_)
+    {
+        for (label b = 0; b < nB && !anyContact; ++b)
+        {
+            const clumpDEM::world::block& B = world_.blockAt(b);
+            anyContact =
+                B.mass > 0
+             && (B.fContact.squaredNorm() > 0 || B.tContact.squaredNorm() > 0);
+        }
+    }
+    // (the DEM state is the same on every processor; reduced to be sure,
+    // the face-field work below communicates)
+    reduce(anyContact, orOp<bool>());
+    if (!anyContact)
+    {
+        if (active_)
+        {
+            force_ = dimensionedScalar(force_.dimensions(), Zero);
+            active_ = false;
+        }
+        return;
+    }
+    active_ = true;
+
+    vectorField& rA = rhoSolidA_.primitiveFieldRef();
+    scalarField& rAx = rhoSolidAx_.primitiveFieldRef();
+    vectorField& fR = fRotation_.primitiveFieldRef();
+    rA = Zero;
+    rAx = Zero;
+    fR = Zero;
+
+    for (label b = 0; b < nB; ++b)
+    {
+        const clumpDEM::world::block& B = world_.blockAt(b);
+        if (B.mass <= 0)
+        {
+            continue;
+        }
+        vector Fc = toFoam(B.fContact);
+        vector Tc = toFoam(B.tContact);
+        motion_.planar(Fc, Tc);
+
+        const vector a = Fc/B.mass;
+        const vector dw = motion_.solveInertia(motion_.inertia(b), Tc);
+        const point xb = toFoam(B.x);
+        const scalar ax = a & xb;
+        const scalar rhob = motion_.density(b);
+
+        const labelList& cells = coverage_.cells(b);
+        const scalarField& frac = coverage_.fractions(b);
+        const pointField& cents = coverage_.centroids(b);
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            const scalar wc = rhob*frac[i];
+            rA[c] += wc*a;
+            rAx[c] += wc*ax;
+            fR[c] += wc*(dw ^ (cents[i] - xb));
+        }
+    }
+
+    rhoSolidA_.correctBoundaryConditions();
+    rhoSolidAx_.correctBoundaryConditions();
+    fRotation_.correctBoundaryConditions();
+
+    // Each block's potential form about its own centre (see the header)
+    force_ =
+        -(fvc::snGrad(rhoSolidA_) & mesh_.Cf())
+      + fvc::snGrad(rhoSolidAx_)
+      + (fvc::interpolate(fRotation_) & mesh_.Sf())/mesh_.magSf();
+}
+
+
+// ************************************************************************* //

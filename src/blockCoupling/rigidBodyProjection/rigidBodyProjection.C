@@ -1,0 +1,299 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling project: src/blockCoupling
+\*---------------------------------------------------------------------------*/
+
+#include "rigidBodyProjection.H"
+#include "clumpDEMFoamTools.H"
+#include "fvCFD.H"
+#include "fixedValueFvPatchFields.H"
+#include "zeroGradientFvPatchFields.H"
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+Foam::wordList Foam::rigidBodyProjection::pcorrTypes(const volScalarField& p)
+{
+    wordList types
+    (
+        p.boundaryField().size(),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    forAll(p.boundaryField(), patchi)
+    {
+        if (p.boundaryField()[patchi].fixesValue())
+        {
+            types[patchi] = fixedValueFvPatchScalarField::typeName;
+        }
+    }
+    return types;
+}
+
+
+void Foam::rigidBodyProjection::carryLiquid
+(
+    const volVectorField& U,
+    const volScalarField& rho,
+    const scalarField& coveredSum,
+    const vectorField& liquidCentroid
+)
+{
+    clumpDEM::world& w = blocks_.world();
+    const label nB = w.nBlocks();
+    const scalarField& V = mesh_.V();
+    const scalarField& rhoc = rho.primitiveField();
+    const scalarField& rhoS = coverage_.rhoSolid().primitiveField();
+
+    // Per block, over the liquid of its cells (mass E_c): mass, first
+    // moment, inertia, momentum deficit Q, angular-momentum deficit K
+    scalarField Me(nB, 0);
+    vectorField S(nB, Zero);
+    tensorField J(nB, Zero);
+    vectorField Q(nB, Zero);
+    vectorField K(nB, Zero);
+
+    for (label b = 0; b < nB; ++b)
+    {
+        const point xb = motion_.centre(b);
+        const labelList& cells = coverage_.cells(b);
+        const scalarField& frac = coverage_.fractions(b);
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            const scalar E =
+                max(rhoc[c] - rhoS[c], scalar(0))*V[c]
+               *frac[i]/max(coveredSum[c], VSMALL);
+            const vector r = motion_.inPlane(liquidCentroid[c] - xb);
+            const vector du = U[c] - motion_.velocityAt(b, liquidCentroid[c]);
+
+            Me[b] += E;
+            S[b] += E*r;
+            J[b] += E*(magSqr(r)*tensor::I - sqr(r));
+            Q[b] += E*du;
+            K[b] += E*(r ^ du);
+        }
+    }
+
+    reduce(Me, sumOp<scalarField>());
+    reduce(S, sumOp<vectorField>());
+    reduce(J, sumOp<tensorField>());
+    reduce(Q, sumOp<vectorField>());
+    reduce(K, sumOp<vectorField>());
+
+    for (label b = 0; b < nB; ++b)
+    {
+        const clumpDEM::world::block& B = w.blockAt(b);
+        if (B.fixed || B.asleep || B.mass <= 0 || Me[b] <= VSMALL)
+        {
+            continue;
+        }
+
+        // (m + Me) dv + dw ^ S = Q,  S ^ dv + (I + J) dw = K
+        const scalar mt = B.mass + Me[b];
+        const tensor A =
+            motion_.inertia(b) + J[b]
+          - (magSqr(S[b])*tensor::I - sqr(S[b]))/mt;
+        vector dw = motion_.solveInertia(A, K[b] - (S[b] ^ Q[b])/mt);
+        vector dv = (Q[b] - (dw ^ S[b]))/mt;
+        motion_.planar(dv, dw);
+
+        w.addVelocity(b, toDEM(dv), toDEM(dw));
+    }
+}
+
+
+void Foam::rigidBodyProjection::overwrite
+(
+    volVectorField& U,
+    const volScalarField& rho
+)
+{
+    const label nB = blocks_.nBlocks();
+
+    vectorField& Ui = U.primitiveFieldRef();
+
+    // Sums of phi_b and phi_b x_c per cell (blocks may share cells)
+    scalarField coveredSum(mesh_.nCells(), Zero);
+    vectorField liquidCentroid(mesh_.nCells(), Zero);
+    DynamicList<label> touched;
+    for (label b = 0; b < nB; ++b)
+    {
+        const labelList& cells = coverage_.cells(b);
+        const scalarField& frac = coverage_.fractions(b);
+        const pointField& cents = coverage_.centroids(b);
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            if (coveredSum[c] == 0)
+            {
+                touched.append(c);
+            }
+            coveredSum[c] += frac[i];
+            liquidCentroid[c] += frac[i]*cents[i];
+        }
+    }
+
+    // Centroid of the liquid part: C = alpha x_solid + (1 - alpha) x_l
+    const vectorField& C = mesh_.C();
+    for (const label c : touched)
+    {
+        const scalar l = 1 - coveredSum[c];
+        liquidCentroid[c] =
+            l > SMALL ? (C[c] - liquidCentroid[c])/l : C[c];
+    }
+
+    if (mesh_.time().timeIndex() > mesh_.time().startTimeIndex())
+    {
+        carryLiquid(U, rho, coveredSum, liquidCentroid);
+    }
+
+    // Per cell: sum_b phi_b u_b(x_l) (the liquid), sum_b rho_b phi_b and
+    // sum_b rho_b phi_b u_b(x_c) (the solid parts)
+    vectorField uLiquid(mesh_.nCells(), Zero);
+    scalarField rhoSum(mesh_.nCells(), Zero);
+    vectorField rhoUSum(mesh_.nCells(), Zero);
+
+    for (label b = 0; b < nB; ++b)
+    {
+        const scalar rhob = motion_.density(b);
+        const labelList& cells = coverage_.cells(b);
+        const scalarField& frac = coverage_.fractions(b);
+        const pointField& cents = coverage_.centroids(b);
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            const vector ub = motion_.velocityAt(b, cents[i]);
+            uLiquid[c] += frac[i]*motion_.velocityAt(b, liquidCentroid[c]);
+            rhoSum[c] += rhob*frac[i];
+            rhoUSum[c] += rhob*frac[i]*ub;
+        }
+    }
+
+    const scalarField& rhoc = rho.primitiveField();
+    const scalarField& rhoS = coverage_.rhoSolid().primitiveField();
+
+    // The whole cell moves with its blocks: the solid parts at their
+    // centroids, each block's share phi_b/sum_b phi_b of the liquid at the
+    // liquid's centroid (mass-weighted where blocks share the cell)
+    for (const label c : touched)
+    {
+        const scalar rhoL = max(rhoc[c] - rhoS[c], scalar(0));
+        Ui[c] =
+            (rhoUSum[c] + rhoL*uLiquid[c]/coveredSum[c])/(rhoSum[c] + rhoL);
+    }
+
+    U.correctBoundaryConditions();
+}
+
+
+void Foam::rigidBodyProjection::project
+(
+    volVectorField& U,
+    surfaceScalarField& phi,
+    const volScalarField& rho,
+    pisoControl& piso,
+    const label pRefCell
+)
+{
+    const surfaceScalarField rAUc
+    (
+        "rAUc",
+        mesh_.time().deltaT()/fvc::interpolate(rho)
+    );
+
+    if (pcorr_.needReference())
+    {
+        adjustPhi(phi, U, pcorr_);
+    }
+
+    while (piso.correctNonOrthogonal())
+    {
+        fvScalarMatrix pcorrEqn
+        (
+            fvm::laplacian(rAUc, pcorr_) == fvc::div(phi)
+        );
+
+        pcorrEqn.setReference(pRefCell, 0);
+        pcorrEqn.solve(mesh_.solver("pcorr"));
+
+        if (piso.finalNonOrthogonalIter())
+        {
+            const surfaceScalarField dPhi(pcorrEqn.flux());
+            phi -= dPhi;
+            U -= reconstruct_(dPhi);
+            U.correctBoundaryConditions();
+        }
+    }
+
+    // Continuity error after the re-projection
+    const volScalarField contErr(fvc::div(phi));
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar sumLocalContErr =
+        dt*mag(contErr)().weightedAverage(mesh_.V()).value();
+    const scalar globalContErr =
+        dt*contErr.weightedAverage(mesh_.V()).value();
+    cumulativeContErr_ += globalContErr;
+
+    Info<< "Rigid correction: time step continuity errors : sum local = "
+        << sumLocalContErr << ", global = " << globalContErr
+        << ", cumulative = " << cumulativeContErr_ << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::rigidBodyProjection::rigidBodyProjection
+(
+    const fvMesh& mesh,
+    blockSystem& blocks,
+    const blockCoverage& coverage,
+    const blockMotion& motion,
+    const faceReconstruction& reconstruct,
+    const volScalarField& p
+)
+:
+    mesh_(mesh),
+    blocks_(blocks),
+    coverage_(coverage),
+    motion_(motion),
+    reconstruct_(reconstruct),
+    pcorr_
+    (
+        IOobject
+        (
+            "pcorr",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(p.dimensions(), Zero),
+        pcorrTypes(p)
+    ),
+    cumulativeContErr_(0)
+{
+    mesh.setFluxRequired(pcorr_.name());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::rigidBodyProjection::correct
+(
+    volVectorField& U,
+    surfaceScalarField& phi,
+    const volScalarField& rho,
+    pisoControl& piso,
+    const label pRefCell
+)
+{
+    // The flow step's flux, changed by the flux of the overwrite's change
+    // (zero away from the blocks)
+    const volVectorField Uflow("Uflow", U);
+    overwrite(U, rho);
+    phi += fvc::flux(U - Uflow);
+
+    project(U, phi, rho, piso, pRefCell);
+}
+
+
+// ************************************************************************* //
