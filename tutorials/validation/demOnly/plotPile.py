@@ -2,7 +2,7 @@
 """Snapshots of the blocks from VTK/blocks (first and last written time, or
 the times given): discs coloured by block, written to pile.png.
 
-    /usr/bin/python3 plotPile.py [case] [timeIndex ...]
+    python3 plotPile.py [case] [timeIndex ...]
 """
 
 import json
