@@ -163,9 +163,6 @@ def read(path, names=None):
     elif rows and len(names) != width:
         raise MissingData('%s: %d columns, %d names given'
                           % (path, width, len(names)))
-    # TRANSITION (removed when the new blockSystem table lands)
-    names = [{'omegax': 'omega_x', 'omegay': 'omega_y',
-              'omegaz': 'omega_z'}.get(n, n) for n in names or []] or None
     return Table(names, rows, header, comments, path)
 
 
@@ -272,26 +269,10 @@ def blockState(case):
     Tcontact_x Tcontact_y Tcontact_z."""
     if os.path.isfile(case):
         return read(case)
-    # TRANSITION (removed when the new blockSystem table lands): the old
-    # postProcessing/blockCoupling/<t>/blocks.dat under the new names
-    old = os.path.join(case, 'postProcessing', 'blockCoupling')
-    if segments(old, 'blocks.dat'):
-        t = series(old, 'blocks.dat')
-        t.names = [{'omegax': 'omega_x', 'omegay': 'omega_y',
-                    'omegaz': 'omega_z', 'Fflowx': 'Fhydro_x',
-                    'Fflowy': 'Fhydro_y', 'Fflowz': 'Fhydro_z',
-                    'Tflowx': 'Thydro_x', 'Tflowy': 'Thydro_y',
-                    'Tflowz': 'Thydro_z'}.get(n, n) for n in t.names]
-        return t
     return table(case, 'blockState.dat', 'blocks')
 
 
 def blockStateFiles(case):
     """[(start, path)] of the block tables of a case, by start time."""
-    # TRANSITION (removed with the old table)
-    old = segments(os.path.join(case, 'postProcessing', 'blockCoupling'),
-                   'blocks.dat')
-    if old:
-        return old
     return segments(os.path.join(case, 'postProcessing', 'blocks'),
                     'blockState.dat')
