@@ -127,54 +127,53 @@ clumpDEM::shape clumpDEM::shape::named
           + " must be > 0"
         );
     }
-    const double s = spacing > 0 ? spacing : 2*radius;
-    std::vector<element> els;
-    if (kind == "plate")
-    {
-        if (n < 1)
-        {
-            throw inputError
-            (
-                "shape " + name + ": plate of " + std::to_string(n)
-              + " elements (a block with no elements)"
-            );
-        }
-        for (int i = 0; i < n; ++i)
-        {
-            els.push_back({vector(i*s, 0, 0), radius});
-        }
-    }
-    else if (kind == "square2x2" || kind == "square")
-    {
-        for (int j = 0; j < 2; ++j)
-        {
-            for (int i = 0; i < 2; ++i)
-            {
-                els.push_back({vector(i*s, j*s, 0), radius});
-            }
-        }
-    }
-    else if (kind == "triangle")
-    {
-        els.push_back({vector(0, 0, 0), radius});
-        els.push_back({vector(s, 0, 0), radius});
-        els.push_back({vector(0.5*s, 0.5*std::sqrt(3.0)*s, 0), radius});
-    }
-    else if (kind == "cross")
-    {
-        els.push_back({vector(0, 0, 0), radius});
-        els.push_back({vector(s, 0, 0), radius});
-        els.push_back({vector(-s, 0, 0), radius});
-        els.push_back({vector(0, s, 0), radius});
-        els.push_back({vector(0, -s, 0), radius});
-    }
-    else
+    const shapeKind* k = findKind(kind);
+    if (!k)
     {
         throw inputError
         (
             "shape " + name + ": unknown kind " + kind
-          + "; valid: plate square2x2 triangle cross"
+          + "; valid: " + kindNames()
         );
     }
+    if (k->counted && n < 1)
+    {
+        throw inputError
+        (
+            "shape " + name + ": " + k->name + " of " + std::to_string(n)
+          + " elements (a block with no elements)"
+        );
+    }
+    const double s = spacing > 0 ? spacing : 2*radius;
+    std::vector<element> els;
+    for (const vector& c : k->centres(s, n))
+    {
+        els.push_back({c, radius});
+    }
     return shape(name, els, nDim, depth);
+}
+
+
+const clumpDEM::shapeKind* clumpDEM::shape::findKind(const std::string& kind)
+{
+    for (const shapeKind& k : kinds())
+    {
+        if (k.name == kind) return &k;
+        for (const std::string& a : k.aliases)
+        {
+            if (a == kind) return &k;
+        }
+    }
+    return nullptr;
+}
+
+
+std::string clumpDEM::shape::kindNames()
+{
+    std::string names;
+    for (const shapeKind& k : kinds())
+    {
+        names += (names.empty() ? "" : " ") + k.name;
+    }
+    return names;
 }

@@ -20,14 +20,11 @@ Usage
     clumpDEM::shape s("myBlock", {{vector(0,0,0), 0.1}, {vector(0.1,0,0), 0.1}}, 2, 1.0);
     clumpDEM::shape p = clumpDEM::shape::named("plate", 0.05, 0.07, 4, "plate4", 2, 1.0);
 
-    Named kinds (spacing <= 0 means 2 radius, i.e. touching elements), all in
-    the x-y plane of the block frame:
-    | kind      | elements                                          |
-    |-----------|---------------------------------------------------|
-    | plate     | n in a row along x, centres spacing apart         |
-    | square2x2 | 4 at the corners of a square of side spacing      |
-    | triangle  | 3 at the corners of an equilateral triangle of side spacing |
-    | cross     | 5: one at the centre, 4 at distance spacing along +-x, +-y |
+    Named kinds (the blockProperties shape types plate, square, ...): the
+    table shape::kinds(), defined in shapeKinds.C only; each entry gives
+    the element centres of its kind from the centre spacing (spacing <= 0
+    means 2 radius, i.e. touching elements) and, for a counted kind, the
+    number of elements.  A new named shape is one entry in that table.
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMShape_H
@@ -38,6 +35,27 @@ Usage
 
 namespace clumpDEM
 {
+
+//- A named kind of shape: elements of one radius at centres given by the
+//  centre spacing s (> 0) and, if counted, the number of elements n
+struct shapeKind
+{
+    //- Name (the blockProperties entry type)
+    std::string name;
+
+    //- Other names accepted for it
+    std::vector<std::string> aliases;
+
+    //- Needs the number of elements (blockProperties entry nElements)
+    bool counted;
+
+    //- What it is, for messages and documentation
+    std::string description;
+
+    //- Element centres in the block frame, in the x-y plane
+    std::vector<vector> (*centres)(double s, int n);
+};
+
 
 class shape
 {
@@ -62,7 +80,17 @@ public:
         double depth = 1
     );
 
-    //- Named shapes (see the table above)
+    //- The table of named kinds (shapeKinds.C)
+    static const std::vector<shapeKind>& kinds();
+
+    //- The kind of that name or alias; nullptr if there is none
+    static const shapeKind* findKind(const std::string& kind);
+
+    //- The kinds' names, space separated, for messages
+    static std::string kindNames();
+
+    //- A shape of a named kind (see kinds()); throws inputError for an
+    //  unknown kind, radius <= 0 or (counted kinds) n < 1
     static shape named
     (
         const std::string& kind,

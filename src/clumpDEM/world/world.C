@@ -22,7 +22,7 @@ namespace
 clumpDEM::world::world(const settings& s)
 :
     settings_(s),
-    warn_([](const std::string& m){ std::cerr << "clumpDEM warning: " << m << '\n'; })
+    warningHandler_([](const std::string& m){ std::cerr << "clumpDEM warning: " << m << '\n'; })
 {
     settings_.validate();
     model_ = contactModel::New(settings_);
@@ -215,24 +215,24 @@ int clumpDEM::world::addBlock
     blockStart_[bi] = nElements();
     for (const element& e : s.elements())
     {
-        elBlock_.push_back(bi);
-        elRadius_.push_back(e.radius);
-        elOffset_.push_back(e.offset);
-        elPos_.push_back(b.x + b.q.toRotationMatrix()*e.offset);
+        elementBlock_.push_back(bi);
+        elementRadius_.push_back(e.radius);
+        elementOffset_.push_back(e.offset);
+        elementPosition_.push_back(b.x + b.q.toRotationMatrix()*e.offset);
         maxRadius_ = std::max(maxRadius_, e.radius);
     }
     blockStart_[bi + 1] = nElements();
 
-    rot_.push_back(b.q.toRotationMatrix());
+    rotation_.push_back(b.q.toRotationMatrix());
     if (twoD)
     {
         tensor inv = tensor::Zero();
         inv(2, 2) = 1/b.inertiaBody(2, 2);
-        invIBody_.push_back(inv);
+        inverseInertiaBody_.push_back(inv);
     }
     else
     {
-        invIBody_.push_back(b.inertiaBody.inverse());
+        inverseInertiaBody_.push_back(b.inertiaBody.inverse());
     }
 
     // Smallest effective mass at a contact on this clump:
@@ -242,52 +242,50 @@ int clumpDEM::world::addBlock
       ? b.inertiaBody(2, 2)
       : Eigen::SelfAdjointEigenSolver<tensor>(b.inertiaBody).eigenvalues()(0);
     const double r = s.boundingRadius();
-    effMass_.push_back(1/(1/b.mass + r*r/lambda));
+    effectiveMass_.push_back(1/(1/b.mass + r*r/lambda));
 
     force_.push_back(vector::Zero());
     torque_.push_back(vector::Zero());
-    fSum_.push_back(vector::Zero());
-    tSum_.push_back(vector::Zero());
-    lastX_.push_back(b.x);
-    lastQ_.push_back(b.q);
+    contactImpulse_.push_back(vector::Zero());
+    contactAngularImpulse_.push_back(vector::Zero());
+    positionAfterAdvance_.push_back(b.x);
+    orientationAfterAdvance_.push_back(b.q);
     // Keep the histories of the existing contacts over the next rebuild
-    if (!gathered_) gatherActive();
-    gathered_ = true;
-    nbr_.clear();
+    if (!historiesGathered_) gatherActive();
+    historiesGathered_ = true;
+    neighbours_.clear();
     rebuild_ = true;
     forcesValid_ = false;
     // Stable-step extremes: this block only (advance() redoes them all)
-    rMax_ = maxRadius_;
-    mMax_ = std::max(mMax_, b.mass);
-    mEffMin_ = std::min(mEffMin_, effMass_.back());
+    maxMass_ = std::max(maxMass_, b.mass);
+    minEffectiveMass_ = std::min(minEffectiveMass_, effectiveMass_.back());
     return bi;
 }
 
 
 void clumpDEM::world::updateExtremes()
 {
-    rMax_ = maxRadius_;
-    mMax_ = 0;
-    mEffMin_ = std::numeric_limits<double>::infinity();
+    maxMass_ = 0;
+    minEffectiveMass_ = std::numeric_limits<double>::infinity();
     for (int b = 0; b < nBlocks(); ++b)
     {
         if (blocks_[b].fixed) continue;
-        mMax_ = std::max(mMax_, blocks_[b].mass);
-        mEffMin_ = std::min(mEffMin_, effMass_[b]);
+        maxMass_ = std::max(maxMass_, blocks_[b].mass);
+        minEffectiveMass_ = std::min(minEffectiveMass_, effectiveMass_[b]);
     }
-    EbbMax_ = 0;
-    zetaBbMax_ = 0;
+    maxEstarBlocks_ = 0;
+    maxDampingRatioBlocks_ = 0;
     for (const materialPair& p : pairs_)
     {
-        EbbMax_ = std::max(EbbMax_, p.Estar);
-        zetaBbMax_ = std::max(zetaBbMax_, model_->dampingRatio(p.damping));
+        maxEstarBlocks_ = std::max(maxEstarBlocks_, p.Estar);
+        maxDampingRatioBlocks_ = std::max(maxDampingRatioBlocks_, model_->dampingRatio(p.damping));
     }
-    EwMax_ = 0;
-    zetaWMax_ = 0;
+    maxEstarWalls_ = 0;
+    maxDampingRatioWalls_ = 0;
     for (const materialPair& p : wallPairs_)
     {
-        EwMax_ = std::max(EwMax_, p.Estar);
-        zetaWMax_ = std::max(zetaWMax_, model_->dampingRatio(p.damping));
+        maxEstarWalls_ = std::max(maxEstarWalls_, p.Estar);
+        maxDampingRatioWalls_ = std::max(maxDampingRatioWalls_, model_->dampingRatio(p.damping));
     }
 }
 
@@ -297,9 +295,9 @@ void clumpDEM::world::check() const
     const double tol = settings_.overlapTolerance;
     for (int i = 0; i < nElements(); ++i)
     {
-        if (settings_.contactMargin >= elRadius_[i])
+        if (settings_.contactMargin >= elementRadius_[i])
         {
-            const int b = elBlock_[i];
+            const int b = elementBlock_[i];
             throw inputError
             (
                 "settings: entry contactMargin = "
@@ -307,25 +305,25 @@ void clumpDEM::world::check() const
               + " must be below the smallest element radius (block "
               + std::to_string(b) + " element "
               + std::to_string(i - blockStart_[b]) + ", radius "
-              + std::to_string(elRadius_[i]) + ")"
+              + std::to_string(elementRadius_[i]) + ")"
             );
         }
     }
     // Elements against walls
     for (int i = 0; i < nElements(); ++i)
     {
-        const int b = elBlock_[i];
+        const int b = elementBlock_[i];
         const vector p = elementCentre(b, i - blockStart_[b]);
         for (const wall& w : walls_)
         {
             const double d = (p - w.point).dot(w.normal);
-            if (d < 0 || elRadius_[i] - d > tol*elRadius_[i])
+            if (d < 0 || elementRadius_[i] - d > tol*elementRadius_[i])
             {
                 throw inputError
                 (
                     "block " + std::to_string(b) + " element "
                   + std::to_string(i - blockStart_[b]) + " (centre " + str(p)
-                  + ", radius " + std::to_string(elRadius_[i])
+                  + ", radius " + std::to_string(elementRadius_[i])
                   + ") is outside wall " + w.name + " (distance "
                   + std::to_string(d) + " from the plane)"
                 );
@@ -336,7 +334,7 @@ void clumpDEM::world::check() const
     std::vector<vector> pts(nElements());
     for (int i = 0; i < nElements(); ++i)
     {
-        const int b = elBlock_[i];
+        const int b = elementBlock_[i];
         pts[i] = elementCentre(b, i - blockStart_[b]);
     }
     cellList cl;
@@ -356,12 +354,12 @@ void clumpDEM::world::check() const
             for (int k = cl.start(cell); k < cl.start(cell + 1); ++k)
             {
                 const int j = cl.items()[k];
-                if (j <= i || elBlock_[j] == elBlock_[i]) continue;
+                if (j <= i || elementBlock_[j] == elementBlock_[i]) continue;
                 const double dist = (pts[j] - pts[i]).norm();
-                const double delta = elRadius_[i] + elRadius_[j] - dist;
-                if (delta > tol*std::min(elRadius_[i], elRadius_[j]))
+                const double delta = elementRadius_[i] + elementRadius_[j] - dist;
+                if (delta > tol*std::min(elementRadius_[i], elementRadius_[j]))
                 {
-                    const int bi = elBlock_[i], bj = elBlock_[j];
+                    const int bi = elementBlock_[i], bj = elementBlock_[j];
                     throw inputError
                     (
                         "blocks " + std::to_string(bi) + " and "
@@ -382,7 +380,7 @@ void clumpDEM::world::check() const
 clumpDEM::vector clumpDEM::world::elementCentre(int b, int e) const
 {
     const block& k = blocks_[b];
-    return k.x + k.q.toRotationMatrix()*elOffset_[blockStart_[b] + e];
+    return k.x + k.q.toRotationMatrix()*elementOffset_[blockStart_[b] + e];
 }
 
 
@@ -438,7 +436,7 @@ double clumpDEM::world::massStar(int bi, int bj) const
 
 double clumpDEM::world::stableStep() const
 {
-    if (mMax_ <= 0 || (walls_.empty() && nBlocks() < 2))
+    if (maxMass_ <= 0 || (walls_.empty() && nBlocks() < 2))
     {
         return std::numeric_limits<double>::infinity();
     }
@@ -457,7 +455,7 @@ double clumpDEM::world::stableStep() const
     // velocity Verlet limit of the damped spring, 2 (sqrt(1 + z^2) - z)/omega0,
     // z the damping ratio at m_eff (the dashpot is sized with the block
     // masses: z = zeta sqrt(m*/m_eff))
-    const double zr = std::sqrt(mMax_/mEffMin_);
+    const double zr = std::sqrt(maxMass_/minEffectiveMass_);
     double hMin = std::numeric_limits<double>::infinity();
     auto limit = [&](double k, double mEff, double zeta)
     {
@@ -466,15 +464,15 @@ double clumpDEM::world::stableStep() const
         hMin = std::min(hMin, (std::sqrt(1 + z*z) - z)/w0);
     };
     materialPair mp{};
-    if (nBlocks() > 1 && EbbMax_ > 0)
+    if (nBlocks() > 1 && maxEstarBlocks_ > 0)
     {
-        mp.Estar = EbbMax_;
-        limit(model_->maxStiffness(mp, 0.5*rMax_, 0.5*mMax_, v), 0.5*mEffMin_, zetaBbMax_);
+        mp.Estar = maxEstarBlocks_;
+        limit(model_->maxStiffness(mp, 0.5*maxRadius_, 0.5*maxMass_, v), 0.5*minEffectiveMass_, maxDampingRatioBlocks_);
     }
-    if (!walls_.empty() && EwMax_ > 0)
+    if (!walls_.empty() && maxEstarWalls_ > 0)
     {
-        mp.Estar = EwMax_;
-        limit(model_->maxStiffness(mp, rMax_, mMax_, v), mEffMin_, zetaWMax_);
+        mp.Estar = maxEstarWalls_;
+        limit(model_->maxStiffness(mp, maxRadius_, maxMass_, v), minEffectiveMass_, maxDampingRatioWalls_);
     }
     return hMin;
 }
@@ -486,7 +484,7 @@ clumpDEM::tensor clumpDEM::world::invInertiaWorld
 ) const
 {
     const tensor R = q.toRotationMatrix();
-    return R*invIBody_[b]*R.transpose();
+    return R*inverseInertiaBody_[b]*R.transpose();
 }
 
 
@@ -497,7 +495,7 @@ void clumpDEM::world::syncOrientation()
     for (int b = 0; b < nBlocks(); ++b)
     {
         block& k = blocks_[b];
-        if (k.x != lastX_[b] || !(k.q.coeffs() == lastQ_[b].coeffs()))
+        if (k.x != positionAfterAdvance_[b] || !(k.q.coeffs() == orientationAfterAdvance_[b].coeffs()))
         {
             changed = true;
             if (settings_.nDim == 2)
@@ -510,8 +508,8 @@ void clumpDEM::world::syncOrientation()
             {
                 k.q.normalize();
             }
-            lastX_[b] = k.x;
-            lastQ_[b] = k.q;
+            positionAfterAdvance_[b] = k.x;
+            orientationAfterAdvance_[b] = k.q;
         }
     }
     if (changed) forcesValid_ = false;
@@ -541,7 +539,7 @@ void clumpDEM::world::advance(double dt)
             os << "fixedStep " << h0 << " exceeds the stable step " << hStable
                << " (stepFraction " << settings_.stepFraction
                << " of the shortest contact time); the contacts may be inaccurate or unstable";
-            warn_(os.str());
+            warningHandler_(os.str());
         }
     }
     long long n = std::isfinite(h0) ? static_cast<long long>(std::ceil(dt/h0*(1 - 1e-12))) : 1;
@@ -550,8 +548,8 @@ void clumpDEM::world::advance(double dt)
 
     for (int b = 0; b < nBlocks(); ++b)
     {
-        fSum_[b].setZero();
-        tSum_[b].setZero();
+        contactImpulse_[b].setZero();
+        contactAngularImpulse_[b].setZero();
     }
     // A fresh neighbour list at every advance(): the state at this point
     // decides everything that follows (restarts continue bit-identically)
@@ -565,10 +563,10 @@ void clumpDEM::world::advance(double dt)
 
     for (int b = 0; b < nBlocks(); ++b)
     {
-        blocks_[b].fContact = fSum_[b]/dt;
-        blocks_[b].tContact = tSum_[b]/dt;
-        lastX_[b] = blocks_[b].x;
-        lastQ_[b] = blocks_[b].q;
+        blocks_[b].fContact = contactImpulse_[b]/dt;
+        blocks_[b].tContact = contactAngularImpulse_[b]/dt;
+        positionAfterAdvance_[b] = blocks_[b].x;
+        orientationAfterAdvance_[b] = blocks_[b].q;
     }
     time_ += dt;
     lastSubSteps_ = int(n);
@@ -683,8 +681,8 @@ void clumpDEM::world::kick(int b, double hh)
 {
     // Half-step impulse of the forces at the current positions
     block& k = blocks_[b];
-    fSum_[b] += hh*force_[b];
-    tSum_[b] += hh*torque_[b];
+    contactImpulse_[b] += hh*force_[b];
+    contactAngularImpulse_[b] += hh*torque_[b];
     if (k.fixed || k.asleep) return;
     const vector F = force_[b] + k.fExt + k.mass*settings_.gravity;
     const vector T = torque_[b] + k.tExt;
@@ -696,9 +694,9 @@ void clumpDEM::world::kick(int b, double hh)
     }
     else
     {
-        const tensor& R = rot_[b];
+        const tensor& R = rotation_[b];
         const vector L = R*(k.inertiaBody*(R.transpose()*k.omega)) + hh*T;
-        k.omega = R*(invIBody_[b]*(R.transpose()*L));
+        k.omega = R*(inverseInertiaBody_[b]*(R.transpose()*L));
     }
 }
 
@@ -717,7 +715,7 @@ void clumpDEM::world::drift(int b, double h)
     }
     else
     {
-        const tensor& R = rot_[b];
+        const tensor& R = rotation_[b];
         const vector L = R*(k.inertiaBody*(R.transpose()*k.omega));
         const double a0 = 0.5*h*k.omega.norm();
         const quaternion qHalf =
@@ -735,7 +733,7 @@ void clumpDEM::world::drift(int b, double h)
         }
         k.omega = invInertiaWorld(b, k.q)*L;
     }
-    rot_[b] = k.q.toRotationMatrix();
+    rotation_[b] = k.q.toRotationMatrix();
 }
 
 

@@ -132,60 +132,74 @@ private:
     std::vector<materialPair> pairs_;      // nMat x nMat
     std::vector<materialPair> wallPairs_;  // nMat x (nWalls)
 
-    // Elements (flat arrays)
-    std::vector<int> elBlock_, blockStart_;
-    std::vector<double> elRadius_;
-    std::vector<vector> elOffset_, elPos_;
+    // Elements of all blocks (flat arrays, block b's are
+    // blockStart_[b] .. blockStart_[b + 1] - 1)
+    std::vector<int> elementBlock_, blockStart_;
+    std::vector<double> elementRadius_;
+    std::vector<vector> elementOffset_;      // in the block frame
+    std::vector<vector> elementPosition_;    // world frame, this sub-step
+    double maxRadius_ = 0;                   // largest element radius
 
-    // Per-block work arrays
-    std::vector<tensor> rot_, invIBody_;
-    std::vector<double> effMass_;
-    std::vector<vector> force_, torque_, fSum_, tSum_;
-    std::vector<vector> lastX_;
-    std::vector<quaternion> lastQ_;
+    // Per block
+    std::vector<tensor> rotation_;           // of q (body -> world)
+    std::vector<tensor> inverseInertiaBody_;
+    //- Lower bound of the effective mass at a contact on the block,
+    //  1/(1/m + r^2/lambda_min(I)), r the bounding radius
+    std::vector<double> effectiveMass_;
+    std::vector<vector> force_, torque_;     // contacts, this sub-step
+    //- Sums of h/2 (force, torque) over the kicks of an advance()
+    std::vector<vector> contactImpulse_, contactAngularImpulse_;
+    //- x and q after the last advance() (user changes force a rebuild)
+    std::vector<vector> positionAfterAdvance_;
+    std::vector<quaternion> orientationAfterAdvance_;
     bool forcesValid_ = false;
 
     // Extremes for the stable step (updated by addBlock/addMaterial/addWall)
-    double rMax_ = 0, mMax_ = 0, mEffMin_ = 1e300, EbbMax_ = 0, EwMax_ = 0;
-    double zetaBbMax_ = 0, zetaWMax_ = 0;
+    double maxMass_ = 0;
+    double minEffectiveMass_ = 1e300;
+    double maxEstarBlocks_ = 0, maxEstarWalls_ = 0;
+    double maxDampingRatioBlocks_ = 0, maxDampingRatioWalls_ = 0;
     void updateExtremes();
 
     //- Neighbour-list entry: a pair (or element-wall) within the skin at
     //  the last build; carries the contact (history) while it lasts
     struct neighbour
     {
-        int i, j, bi, bj;           // j < 0: wall -1 - j; bj = -1 for walls
-        double ri, rs;              // radius of i, sum of the radii
+        int i, j;                   // elements; j < 0: wall -1 - j
+        int blockI, blockJ;         // their blocks; blockJ = -1 for walls
+        double reachI;              // centre of i to its contact surface:
+                                    // radius + margin (wall), + margin/2
+        double contactDistance;     // centre distance at which the contact
+                                    // starts: ri + rj + margin (wall: reachI)
         bool active;                // in contact at the last evaluation
         contact c;
     };
-    std::vector<neighbour> nbr_;
-    std::vector<vector> elPosBuild_;
+    std::vector<neighbour> neighbours_;
+    std::vector<vector> elementPositionAtBuild_;
     bool rebuild_ = true;
-    int nActive_ = 0;
+    int nActiveContacts_ = 0;
 
     // Active contacts by owner element, the source of the histories when
-    // the list is rebuilt: contactsOld_[cBeginOld_[i] .. cEndOld_[i] - 1]
-    std::vector<int> cBeginOld_, cEndOld_;
-    std::vector<contact> contactsOld_;
-    bool gathered_ = false;         // contactsOld_ holds the histories
+    // the list is rebuilt: histories_[historyBegin_[i] .. historyEnd_[i] - 1]
+    std::vector<int> historyBegin_, historyEnd_;
+    std::vector<contact> histories_;
+    bool historiesGathered_ = false;   // histories_ holds the histories
 
     // Element data in cell order (streamed by the neighbour search)
-    std::vector<vector> sPos_;
-    std::vector<double> sRad_;
-    std::vector<int> sBlock_;
+    std::vector<vector> sortedPosition_;
+    std::vector<double> sortedRadius_;
+    std::vector<int> sortedBlock_;
 
     void gatherActive();
     void buildNeighbours();
 
     cellList cells_;
-    double maxRadius_ = 0;
 
     double time_ = 0;
     int lastSubSteps_ = 0;
     long long nContactEvaluations_ = 0;
     long long nSubSteps_ = 0;
-    std::function<void(const std::string&)> warn_;
+    std::function<void(const std::string&)> warningHandler_;
     mutable bool warnedFixedStep_ = false;
 
     void checkIndex(int b) const;
@@ -198,9 +212,14 @@ private:
     //  the tangential springs advance by (0: evaluate only)
     void computeForces(double h);
 
-    //- The same for a known law type (inlined force calls)
+    //- The same for a known law type (inlined force calls); run by
+    //  contactModelKernel<Law>::computeForces (worldContactsTemplates.C)
     template<class Law>
     void computeForcesWith(const Law& law, double h);
+
+    //- The laws' kernels run computeForcesWith for their own type
+    template<class Law>
+    friend class contactModelKernel;
 
     template<class Law>
     void contactForce
@@ -244,7 +263,7 @@ public:
     const contactModel& model() const { return *model_; }
 
     int nBlocks() const { return int(blocks_.size()); }
-    int nElements() const { return int(elBlock_.size()); }
+    int nElements() const { return int(elementBlock_.size()); }
     int nMaterials() const { return int(materials_.size()); }
     int nShapes() const { return int(shapes_.size()); }
     const std::vector<wall>& walls() const { return walls_; }
@@ -286,11 +305,11 @@ public:
     //- Where warnings go (default: std::cerr)
     void setWarningHandler(std::function<void(const std::string&)> f)
     {
-        warn_ = std::move(f);
+        warningHandler_ = std::move(f);
     }
 
     // Diagnostics
-    int nContacts() const { return nActive_; }
+    int nContacts() const { return nActiveContacts_; }
     std::vector<contact> contacts() const;   // active contacts (copies)
     long long contactEvaluations() const { return nContactEvaluations_; }
     int nAsleep() const;

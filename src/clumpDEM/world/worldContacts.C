@@ -1,24 +1,31 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    world: contact coefficients of a new contact, the neighbour list (built
+    with the cell list, histories handed over by key) and the dispatch of
+    the contact forces to the law's contact loop (worldContactsTemplates.C).
+\*---------------------------------------------------------------------------*/
+
 #include "world.H"
-#include "linearSpringDashpot.H"
-#include "hertzMindlin.H"
 #include <cmath>
 
 clumpDEM::contactCoeffs clumpDEM::world::coeffsFor(int i, int j) const
 {
-    const int bi = elBlock_[i];
+    const int bi = elementBlock_[i];
     const int mi = blocks_[bi].materialI;
     if (j < 0)
     {
         return model_->coeffs
         (
-            wallPairOf(mi, -1 - j), elRadius_[i], massStar(bi, -1)
+            wallPairOf(mi, -1 - j), elementRadius_[i], massStar(bi, -1)
         );
     }
-    const int bj = elBlock_[j];
+    const int bj = elementBlock_[j];
     return model_->coeffs
     (
         pairOf(mi, blocks_[bj].materialI),
-        rStar(elRadius_[i], elRadius_[j]),
+        rStar(elementRadius_[i], elementRadius_[j]),
         massStar(bi, bj)
     );
 }
@@ -28,24 +35,24 @@ bool clumpDEM::world::carried(int i, int j, contact& c) const
 {
     // The pair's history, stored under i or (the owner is the element first
     // in cell order, which can change) under j with the spring seen from j
-    if (i < int(cBeginOld_.size()))
+    if (i < int(historyBegin_.size()))
     {
-        for (int k = cBeginOld_[i]; k < cEndOld_[i]; ++k)
+        for (int k = historyBegin_[i]; k < historyEnd_[i]; ++k)
         {
-            if (contactsOld_[k].j == j)
+            if (histories_[k].j == j)
             {
-                c = contactsOld_[k];
+                c = histories_[k];
                 return true;
             }
         }
     }
-    if (j >= 0 && j < int(cBeginOld_.size()))
+    if (j >= 0 && j < int(historyBegin_.size()))
     {
-        for (int k = cBeginOld_[j]; k < cEndOld_[j]; ++k)
+        for (int k = historyBegin_[j]; k < historyEnd_[j]; ++k)
         {
-            if (contactsOld_[k].j == i)
+            if (histories_[k].j == i)
             {
-                c = contactsOld_[k];
+                c = histories_[k];
                 c.j = j;
                 c.xi = -c.xi;
                 return true;
@@ -60,32 +67,32 @@ void clumpDEM::world::gatherActive()
 {
     // Active contacts of the neighbour list -> by owner (counting sort)
     const int nEl = nElements();
-    cBeginOld_.assign(nEl, 0);
-    cEndOld_.assign(nEl, 0);
-    for (const neighbour& e : nbr_)
+    historyBegin_.assign(nEl, 0);
+    historyEnd_.assign(nEl, 0);
+    for (const neighbour& e : neighbours_)
     {
-        if (e.active) ++cEndOld_[e.i];
+        if (e.active) ++historyEnd_[e.i];
     }
     int sum = 0;
     for (int i = 0; i < nEl; ++i)
     {
-        cBeginOld_[i] = sum;
-        sum += cEndOld_[i];
-        cEndOld_[i] = cBeginOld_[i];
+        historyBegin_[i] = sum;
+        sum += historyEnd_[i];
+        historyEnd_[i] = historyBegin_[i];
     }
-    contactsOld_.resize(sum);
-    for (const neighbour& e : nbr_)
+    histories_.resize(sum);
+    for (const neighbour& e : neighbours_)
     {
-        if (e.active) contactsOld_[cEndOld_[e.i]++] = e.c;
+        if (e.active) histories_[historyEnd_[e.i]++] = e.c;
     }
 }
 
 
 std::vector<clumpDEM::world::contact> clumpDEM::world::contacts() const
 {
-    if (gathered_) return contactsOld_;
+    if (historiesGathered_) return histories_;
     std::vector<contact> cs;
-    for (const neighbour& e : nbr_)
+    for (const neighbour& e : neighbours_)
     {
         if (e.active) cs.push_back(e.c);
     }
@@ -106,22 +113,22 @@ void clumpDEM::world::buildNeighbours()
     // contact point half the margin out)
     const double m = settings_.contactMargin;
 
-    if (!gathered_) gatherActive();
-    gathered_ = false;
-    cells_.build(elPos_, 2*maxRadius_ + m + skin, settings_.nDim);
+    if (!historiesGathered_) gatherActive();
+    historiesGathered_ = false;
+    cells_.build(elementPosition_, 2*maxRadius_ + m + skin, settings_.nDim);
     const std::vector<int>& items = cells_.items();
-    sPos_.resize(nEl);
-    sRad_.resize(nEl);
-    sBlock_.resize(nEl);
+    sortedPosition_.resize(nEl);
+    sortedRadius_.resize(nEl);
+    sortedBlock_.resize(nEl);
     for (int s = 0; s < nEl; ++s)
     {
         const int e = items[s];
-        sPos_[s] = elPos_[e];
-        sRad_[s] = elRadius_[e];
-        sBlock_[s] = blocks_[elBlock_[e]].fixed ? -1 - elBlock_[e] : elBlock_[e];
+        sortedPosition_[s] = elementPosition_[e];
+        sortedRadius_[s] = elementRadius_[e];
+        sortedBlock_[s] = blocks_[elementBlock_[e]].fixed ? -1 - elementBlock_[e] : elementBlock_[e];
     }
 
-    nbr_.clear();
+    neighbours_.clear();
     const int nw = int(walls_.size());
     const int nz = twoD ? 0 : 1;
     const int nx = cells_.nx(), ny = cells_.ny(), nzc = cells_.nz();
@@ -129,16 +136,16 @@ void clumpDEM::world::buildNeighbours()
     {
         neighbour e{i, j, bi, bj, ri, rs, false, contact()};
         e.active = carried(i, j, e.c);
-        nbr_.push_back(e);
+        neighbours_.push_back(e);
     };
 
     for (int a = 0; a < nEl; ++a)
     {
         const int i = items[a];
-        const int bi = elBlock_[i];
-        const vector& pi = sPos_[a];
-        const double ri = sRad_[a];
-        const bool fixedI = sBlock_[a] < 0;
+        const int bi = elementBlock_[i];
+        const vector& pi = sortedPosition_[a];
+        const double ri = sortedRadius_[a];
+        const bool fixedI = sortedBlock_[a] < 0;
 
         if (!fixedI)
         {
@@ -165,156 +172,22 @@ void clumpDEM::world::buildNeighbours()
             const int s1 = cells_.start(cells_.index(i1, jj, kk) + 1);
             for (int s = s0; s < s1; ++s)
             {
-                const int sb = sBlock_[s];
+                const int sb = sortedBlock_[s];
                 if (sb == bi || (fixedI && sb < 0) || sb == -1 - bi) continue;
-                const double rs = ri + sRad_[s] + m;
+                const double rs = ri + sortedRadius_[s] + m;
                 const double rc = rs + skin;
-                if ((sPos_[s] - pi).squaredNorm() >= rc*rc) continue;
+                if ((sortedPosition_[s] - pi).squaredNorm() >= rc*rc) continue;
                 add(i, items[s], bi, sb < 0 ? -1 - sb : sb, ri + 0.5*m, rs);
             }
         }
     }
-    elPosBuild_ = elPos_;
+    elementPositionAtBuild_ = elementPosition_;
     rebuild_ = false;
-}
-
-
-template<class Law>
-inline void clumpDEM::world::contactForce
-(
-    const Law& law, int bi, int bj, const vector& n, const vector& p,
-    contact& c, double h
-)
-{
-    // Relative velocity of i to j at the contact point; n points from i to j
-    const block& ki = blocks_[bi];
-    vector rel = ki.v + ki.omega.cross(p - ki.x);
-    if (bj >= 0)
-    {
-        const block& kj = blocks_[bj];
-        rel -= kj.v + kj.omega.cross(p - kj.x);
-    }
-    const double vn = rel.dot(n);
-    const vector vt = rel - vn*n;
-
-    double Fn;
-    vector Ft;
-    law.force(c.c, c.delta, vn, n, vt, c.xi, h, Fn, Ft);
-    ++nContactEvaluations_;
-
-    const vector F = Ft - Fn*n;          // on element i
-    force_[bi] += F;
-    torque_[bi] += (p - ki.x).cross(F);
-    if (bj >= 0)
-    {
-        force_[bj] -= F;
-        torque_[bj] -= (p - blocks_[bj].x).cross(F);
-    }
 }
 
 
 void clumpDEM::world::computeForces(double h)
 {
-    // Dispatch once per sub-step to the law's inlined force
-    if (auto* l = dynamic_cast<const linearSpringDashpot*>(model_.get()))
-    {
-        computeForcesWith(*l, h);
-    }
-    else if (auto* l = dynamic_cast<const hertzMindlin*>(model_.get()))
-    {
-        computeForcesWith(*l, h);
-    }
-    else
-    {
-        computeForcesWith(*model_, h);
-    }
-}
-
-
-template<class Law>
-void clumpDEM::world::computeForcesWith(const Law& law, double h)
-{
-    const int nb = nBlocks();
-    const bool twoD = settings_.nDim == 2;
-
-    // Element world positions, once per sub-step, and how far they moved
-    // since the neighbour list was built
-    const double half = 0.5*settings_.neighbourSkin*maxRadius_;
-    bool moved = rebuild_ || int(elPosBuild_.size()) != nElements();
-    for (int b = 0; b < nb; ++b)
-    {
-        force_[b].setZero();
-        torque_[b].setZero();
-        const tensor& R = rot_[b];
-        const vector& x = blocks_[b].x;
-        for (int i = blockStart_[b]; i < blockStart_[b + 1]; ++i)
-        {
-            elPos_[i] = x + R*elOffset_[i];
-        }
-    }
-    if (!moved)
-    {
-        for (int i = 0; i < nElements(); ++i)
-        {
-            if ((elPos_[i] - elPosBuild_[i]).squaredNorm() > half*half)
-            {
-                moved = true;
-                break;
-            }
-        }
-    }
-    if (moved) buildNeighbours();
-
-    int nActive = 0;
-    for (neighbour& e : nbr_)
-    {
-        const vector& pi = elPos_[e.i];
-        vector n;
-        double delta;
-        if (e.j >= 0)
-        {
-            const vector d = elPos_[e.j] - pi;
-            const double d2 = d.squaredNorm();
-            if (d2 >= e.rs*e.rs)
-            {
-                e.active = false;
-                continue;
-            }
-            const double dist = std::sqrt(d2);
-            delta = e.rs - dist;
-            n = dist > 0 ? vector(d/dist) : vector::UnitX();
-        }
-        else
-        {
-            const wall& wl = walls_[-1 - e.j];
-            delta = e.ri - (pi - wl.point).dot(wl.normal);
-            if (delta <= 0)
-            {
-                e.active = false;
-                continue;
-            }
-            n = -wl.normal;
-        }
-        if (!e.active)
-        {
-            // A new contact: no history
-            e.c = contact{e.j, vector::Zero(), 0, coeffsFor(e.i, e.j)};
-            e.active = true;
-        }
-        e.c.delta = delta;
-        const vector p = pi + (e.ri - 0.5*delta)*n;
-        contactForce(law, e.bi, e.bj, n, p, e.c, h);
-        ++nActive;
-    }
-    nActive_ = nActive;
-
-    if (twoD)
-    {
-        for (int b = 0; b < nb; ++b)
-        {
-            force_[b].z() = 0;
-            torque_[b].x() = 0;
-            torque_[b].y() = 0;
-        }
-    }
+    // The law's own instance of the contact loop (contactModelKernel<Law>)
+    model_->computeForces(*this, h);
 }

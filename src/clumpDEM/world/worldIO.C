@@ -96,19 +96,19 @@ void clumpDEM::world::write(std::ostream& os) const
     }
     // Active contacts (owner element, other, spring, overlap), by owner
     std::vector<std::pair<int, const contact*>> act;
-    if (gathered_)
+    if (historiesGathered_)
     {
-        for (int i = 0; i < int(cBeginOld_.size()); ++i)
+        for (int i = 0; i < int(historyBegin_.size()); ++i)
         {
-            for (int k = cBeginOld_[i]; k < cEndOld_[i]; ++k)
+            for (int k = historyBegin_[i]; k < historyEnd_[i]; ++k)
             {
-                act.push_back({i, &contactsOld_[k]});
+                act.push_back({i, &histories_[k]});
             }
         }
     }
     else
     {
-        for (const neighbour& e : nbr_)
+        for (const neighbour& e : neighbours_)
         {
             if (e.active) act.push_back({e.i, &e.c});
         }
@@ -236,21 +236,21 @@ void clumpDEM::world::read(std::istream& is)
     torque_ = torque;
     // The histories are taken over when the neighbour list is rebuilt (at
     // the start of the next advance, as in an uninterrupted run)
-    contactsOld_ = contacts;
-    cBeginOld_ = cBegin;
-    cEndOld_ = cEnd;
-    nbr_.clear();
-    nActive_ = int(contacts.size());
+    histories_ = contacts;
+    historyBegin_ = cBegin;
+    historyEnd_ = cEnd;
+    neighbours_.clear();
+    nActiveContacts_ = int(contacts.size());
     rebuild_ = true;
-    gathered_ = true;
+    historiesGathered_ = true;
     time_ = t;
     lastSubSteps_ = ls;
     forcesValid_ = fv;
     for (int b = 0; b < nBlocks(); ++b)
     {
-        rot_[b] = blocks_[b].q.toRotationMatrix();
-        lastX_[b] = blocks_[b].x;
-        lastQ_[b] = blocks_[b].q;
+        rotation_[b] = blocks_[b].q.toRotationMatrix();
+        positionAfterAdvance_[b] = blocks_[b].x;
+        orientationAfterAdvance_[b] = blocks_[b].q;
     }
     updateExtremes();
 }

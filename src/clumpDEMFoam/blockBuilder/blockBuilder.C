@@ -57,7 +57,7 @@ Foam::blockBuilder::blockBuilder
     nDim_(nDim),
     depth_(depth),
     zMid_(zMid),
-    overlapTol_
+    overlapTolerance_
     (
         dict.subDict("dem").getOrDefault<scalar>
         (
@@ -151,7 +151,7 @@ std::vector<clumpDEM::wall> Foam::blockBuilder::readWalls() const
         wl.point = toDEM(p);
         wl.normal = toDEM(n/mag(n));
         wl.materialI =
-            d.found("material") ? lookupIndex(d, "material", materials_) : -1;
+            d.found("material") ? lookupIndex(d, "material", materialIndex_) : -1;
         walls.push_back(wl);
     }
     return walls;
@@ -174,7 +174,7 @@ void Foam::blockBuilder::addMaterials(clumpDEM::world& w)
         m.friction = d.get<scalar>("friction");
         m.restitution = d.get<scalar>("restitution");
 
-        materials_.insert
+        materialIndex_.insert
         (
             e.keyword(),
             callDEM
@@ -184,7 +184,7 @@ void Foam::blockBuilder::addMaterials(clumpDEM::world& w)
             )
         );
     }
-    if (materials_.empty())
+    if (materialIndex_.empty())
     {
         FatalIOErrorInFunction(mats)
             << "no materials given" << exit(FatalIOError);
@@ -231,50 +231,42 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
         );
     }
 
-    // Named shapes of the core; spacing <= 0 (default): 2 radius
-    const HashTable<word> kinds
+    // A named kind of the core's table (clumpDEM::shape::kinds());
+    // spacing <= 0 (default): 2 radius
+    const clumpDEM::shapeKind* kind = clumpDEM::shape::findKind(type);
+    if (!kind)
     {
-        {"plate", "plate"},
-        {"square", "square2x2"},
-        {"triangle", "triangle"},
-        {"cross", "cross"}
-    };
-    const auto kind = kinds.cfind(type);
-    if (kind.found())
-    {
-        const scalar r = d.get<scalar>("radius");
-        const scalar spacing = d.getOrDefault<scalar>("spacing", 0);
-        label n = 0;
-        if (type == "plate")
-        {
-            n = d.get<label>("nElements");
-            if (n < 1)
-            {
-                FatalIOErrorInFunction(d)
-                    << "shape " << name.c_str() << ": nElements " << n
-                    << " must be >= 1 (a block with no elements)"
-                    << exit(FatalIOError);
-            }
-        }
-        return callDEM
-        (
-            d, "shape " + name,
-            [&]
-            {
-                return clumpDEM::shape::named
-                (
-                    *kind, r, spacing, n, name, nDim_, depth_
-                );
-            }
-        );
+        FatalIOErrorInFunction(d)
+            << "shape " << name.c_str() << ": unknown type " << type
+            << "; known shapes: " << clumpDEM::shape::kindNames().c_str()
+            << " elements" << exit(FatalIOError);
     }
 
-    FatalIOErrorInFunction(d)
-        << "shape " << name.c_str() << ": unknown type " << type
-        << "; valid: plate square triangle cross elements"
-        << exit(FatalIOError);
-
-    return clumpDEM::shape(name, {}, nDim_, depth_);
+    const scalar radius = d.get<scalar>("radius");
+    const scalar spacing = d.getOrDefault<scalar>("spacing", 0);
+    label nElements = 0;
+    if (kind->counted)
+    {
+        nElements = d.get<label>("nElements");
+        if (nElements < 1)
+        {
+            FatalIOErrorInFunction(d)
+                << "shape " << name.c_str() << ": nElements " << nElements
+                << " must be >= 1 (a block with no elements)"
+                << exit(FatalIOError);
+        }
+    }
+    return callDEM
+    (
+        d, "shape " + name,
+        [&]
+        {
+            return clumpDEM::shape::named
+            (
+                type, radius, spacing, nElements, name, nDim_, depth_
+            );
+        }
+    );
 }
 
 
@@ -286,13 +278,13 @@ void Foam::blockBuilder::addShapes(clumpDEM::world& w)
         const dictionary& d = shapesDict.subDict(e.keyword());
         shapeList_.push_back(readShape(d));
         const clumpDEM::shape& s = shapeList_.back();
-        shapes_.insert
+        shapeIndex_.insert
         (
             e.keyword(),
             callDEM(d, "shape " + s.name(), [&]{ return w.addShape(s); })
         );
     }
-    if (shapes_.empty())
+    if (shapeIndex_.empty())
     {
         FatalIOErrorInFunction(shapesDict)
             << "no shapes given" << exit(FatalIOError);
@@ -371,7 +363,7 @@ std::string Foam::blockBuilder::placementError
     const clumpDEM::vector& x,
     const clumpDEM::quaternion& q,
     const polyMesh* mesh,
-    const scalar tol,
+    const scalar tolerance,
     const scalar gap
 ) const
 {
@@ -403,7 +395,7 @@ std::string Foam::blockBuilder::placementError
         for (const clumpDEM::wall& wl : walls_)
         {
             const double dist = wl.normal.dot(centres[i] - wl.point);
-            if (dist < els[i].radius*(1 - tol - 1e-12) + gap)
+            if (dist < els[i].radius*(1 - tolerance - 1e-12) + gap)
             {
                 msg << "element " << i << " (centre " << str(centres[i])
                     << ", radius " << els[i].radius << ") is outside wall "
@@ -436,7 +428,7 @@ std::string Foam::blockBuilder::placementError
                 const double rb = sb.elements()[e].radius;
                 const double rSum = els[i].radius + rb + gap;
                 const double dist = (cb - centres[i]).norm();
-                if (dist < rSum - (tol*min(els[i].radius, rb) + 1e-12*rSum))
+                if (dist < rSum - (tolerance*min(els[i].radius, rb) + 1e-12*rSum))
                 {
                     msg << "it overlaps " << blockNames_[b] << ": its element "
                         << i << " (centre " << str(centres[i]) << ") and "
@@ -480,8 +472,8 @@ void Foam::blockBuilder::addBlocks
     {
         const dictionary& d = blocks[bi];
         item it;
-        it.shapeI = lookupIndex(d, "shape", shapes_);
-        it.materialI = lookupIndex(d, "material", materials_);
+        it.shapeI = lookupIndex(d, "shape", shapeIndex_);
+        it.materialI = lookupIndex(d, "material", materialIndex_);
         it.x = toDEM(d.get<vector>("position"));
         it.v = toDEM(d.getOrDefault<vector>("velocity", Zero));
         it.omega = toDEM(d.getOrDefault<vector>("omega", Zero));
@@ -522,7 +514,7 @@ void Foam::blockBuilder::addBlocks
         const std::string err =
             placementError
             (
-                w, shapeList_[it.shapeI], it.x, it.q, mesh, overlapTol_
+                w, shapeList_[it.shapeI], it.x, it.q, mesh, overlapTolerance_
             );
         if (!err.empty())
         {
@@ -558,15 +550,15 @@ void Foam::blockBuilder::generate
     const polyMesh* mesh
 )
 {
-    const dictionary* gp = dict_.findDict("generate");
-    if (!gp)
+    const dictionary* generateDict = dict_.findDict("generate");
+    if (!generateDict)
     {
         return;
     }
-    const dictionary& d = *gp;
+    const dictionary& d = *generateDict;
 
     // One shape, or a list of shapes of which each block takes one at random
-    labelList shapeIs;
+    labelList shapeIndices;
     if (d.found("shapes"))
     {
         const wordList names(d.get<wordList>("shapes"));
@@ -575,24 +567,24 @@ void Foam::blockBuilder::generate
             FatalIOErrorInFunction(d)
                 << "generate: the shapes list is empty" << exit(FatalIOError);
         }
-        shapeIs.setSize(names.size());
+        shapeIndices.setSize(names.size());
         forAll(names, i)
         {
-            const auto iter = shapes_.cfind(names[i]);
+            const auto iter = shapeIndex_.cfind(names[i]);
             if (!iter.found())
             {
                 FatalIOErrorInFunction(d)
                     << "generate: unknown shape " << names[i] << " in shapes;"
-                    << " known: " << shapes_.sortedToc() << exit(FatalIOError);
+                    << " known: " << shapeIndex_.sortedToc() << exit(FatalIOError);
             }
-            shapeIs[i] = *iter;
+            shapeIndices[i] = *iter;
         }
     }
     else
     {
-        shapeIs = labelList(1, lookupIndex(d, "shape", shapes_));
+        shapeIndices = labelList(1, lookupIndex(d, "shape", shapeIndex_));
     }
-    const label materialI = lookupIndex(d, "material", materials_);
+    const label materialI = lookupIndex(d, "material", materialIndex_);
     const label number = d.get<label>("number");
     vector boxMin = d.get<vector>("boxMin");
     vector boxMax = d.get<vector>("boxMax");
@@ -627,10 +619,10 @@ void Foam::blockBuilder::generate
                 << exit(FatalIOError);
         }
     }
-    clumpDEM::quaternion q0 = clumpDEM::quaternion::Identity();
+    clumpDEM::quaternion fixedOrientation = clumpDEM::quaternion::Identity();
     if (!randomAngle)
     {
-        q0 = readOrientation(d);
+        fixedOrientation = readOrientation(d);
     }
 
     if (nDim_ == 2)
@@ -654,7 +646,7 @@ void Foam::blockBuilder::generate
         }
     }
 
-    Random rnd(seed);
+    Random random(seed);
     label placed = 0;
     label attempt = 0;
     std::string lastError;
@@ -662,22 +654,22 @@ void Foam::blockBuilder::generate
     {
         ++attempt;
         const label shapeI =
-            shapeIs.size() == 1
-          ? shapeIs[0]
-          : shapeIs[min(label(rnd.sample01<scalar>()*shapeIs.size()), shapeIs.size() - 1)];
+            shapeIndices.size() == 1
+          ? shapeIndices[0]
+          : shapeIndices[min(label(random.sample01<scalar>()*shapeIndices.size()), shapeIndices.size() - 1)];
         const clumpDEM::shape& s = shapeList_[shapeI];
         vector x;
         for (direction c = 0; c < 3; ++c)
         {
             x[c] =
-                boxMin[c] + rnd.sample01<scalar>()*(boxMax[c] - boxMin[c]);
+                boxMin[c] + random.sample01<scalar>()*(boxMax[c] - boxMin[c]);
         }
 
-        clumpDEM::quaternion q = q0;
+        clumpDEM::quaternion q = fixedOrientation;
         if (randomAngle && nDim_ == 2)
         {
             const scalar a =
-                constant::mathematical::twoPi*rnd.sample01<scalar>();
+                constant::mathematical::twoPi*random.sample01<scalar>();
             q = clumpDEM::quaternion
             (
                 Eigen::AngleAxisd(a, clumpDEM::vector::UnitZ())
@@ -686,10 +678,10 @@ void Foam::blockBuilder::generate
         else if (randomAngle)
         {
             // Uniform random rotation (Shoemake 1992)
-            const scalar u1 = rnd.sample01<scalar>();
+            const scalar u1 = random.sample01<scalar>();
             const scalar twoPi = constant::mathematical::twoPi;
-            const scalar u2 = twoPi*rnd.sample01<scalar>();
-            const scalar u3 = twoPi*rnd.sample01<scalar>();
+            const scalar u2 = twoPi*random.sample01<scalar>();
+            const scalar u3 = twoPi*random.sample01<scalar>();
             q = clumpDEM::quaternion
             (
                 sqrt(u1)*cos(u3),
@@ -784,7 +776,7 @@ void Foam::blockBuilder::build
     const label meshWallMaterial =
     (
         meshWallsDict.found("material")
-      ? lookupIndex(meshWallsDict, "material", materials_)
+      ? lookupIndex(meshWallsDict, "material", materialIndex_)
       : -1
     );
     walls_ = meshWallList;

@@ -78,8 +78,6 @@ Usage
     {
         plate4 { type plate; nElements 4; radius 0.005; spacing 0.01; }
         sq     { type square; radius 0.005; }     // 2x2 elements
-        tri    { type triangle; radius 0.005; }
-        x5     { type cross; radius 0.005; }
         custom { type elements; elements ((0 0 0 0.005) (0.008 0 0 0.005)); }
                                             // (x y z radius) in the shape frame
     }
@@ -119,6 +117,27 @@ Usage
                                     // interval; the rest held at rest
     }
     \endverbatim
+
+    Top-level entries:
+    \table
+        Property    | Description                            | Required | Default
+        dem         | DEM settings (clumpDEM::settings, settings.H) | yes |
+        meshWalls   | the mesh's wall patches as walls (meshWalls.H) | no |
+        walls       | extra wall planes: point, normal, material | no   |
+        materials   | density, youngsModulus, poissonRatio, friction, restitution | yes |
+        shapes      | type elements or a named type, with radius, spacing, nElements | yes |
+        blocks      | the listed blocks                      | no*      |
+        generate    | the random generator                   | no*      |
+    \endtable
+    (*) at least one of blocks and generate; blocks (); alone is a flow
+    without blocks.
+
+    Shape entries: type is elements (its own list of (x y z radius)) or a
+    named kind of the core's table clumpDEM::shape::kinds()
+    (src/clumpDEM/shape/shapeKinds.C: plate, square, triangle, cross; the
+    error message of an unknown type lists them), with radius, optional
+    spacing (centre distance, default 2 radius: touching) and, for plate,
+    nElements.
 
 SourceFiles
     blockBuilder.C
@@ -161,12 +180,14 @@ class blockBuilder
         //- 2D: z of the mid-plane
         const scalar zMid_;
 
-        //- Allowed initial overlap / smaller radius (dem overlapTolerance)
-        scalar overlapTol_;
+        //- Allowed initial overlap / smaller radius (dem/overlapTolerance)
+        scalar overlapTolerance_;
 
-        //- Material and shape names -> index in the world
-        HashTable<label> materials_;
-        HashTable<label> shapes_;
+        //- Index in the world of each materials entry
+        HashTable<label> materialIndex_;
+
+        //- Index in the world of each shapes entry
+        HashTable<label> shapeIndex_;
 
         //- The shapes (index as in the world) and walls added
         std::vector<clumpDEM::shape> shapeList_;
@@ -210,7 +231,7 @@ class blockBuilder
             const clumpDEM::vector& x,
             const clumpDEM::quaternion& q,
             const polyMesh* mesh,
-            const scalar tol,
+            const scalar tolerance,
             const scalar gap = 0
         ) const;
 

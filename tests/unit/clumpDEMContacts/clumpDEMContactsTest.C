@@ -8,6 +8,7 @@
 #include "linearSpringDashpot.H"
 #include "hertzMindlin.H"
 #include <gtest/gtest.h>
+#include <algorithm>
 
 using namespace clumpDEMTest;
 
@@ -311,6 +312,44 @@ TEST(clumpDEMContacts, blockOnIncline)
                 EXPECT_NEAR((v1 - v0)/0.2, acc, 1e-4*std::abs(acc)) << law << " slides at " << deg;
                 EXPECT_LT(x1 - x0, -0.05) << law;
             }
+        }
+    }
+}
+
+
+// Every law in the run-time selection table is selected by its name, runs
+// the world's contact loop through its own kernel, and an unknown name
+// lists the table
+TEST(clumpDEMContacts, everyRegisteredLawIsSelectedByName)
+{
+    const std::vector<std::string> names = contactModel::names();
+    EXPECT_NE(std::find(names.begin(), names.end(), "linearSpringDashpot"), names.end());
+    EXPECT_NE(std::find(names.begin(), names.end(), "hertzMindlin"), names.end());
+    for (const std::string& law : names)
+    {
+        settings s;
+        s.contactModel = law;
+        EXPECT_EQ(contactModel::New(s)->type(), law);
+
+        auto w = singleElementWorld(law, 3, makeMaterial(2500, 1e9, 0.25, 0, 0.5), 0.01, 0, true, 1);
+        w->addBlock(0, 0, vector(0, 0.0101, 0), quaternion::Identity(), vector(0, -1, 0), vector::Zero());
+        w->advance(1e-3);
+        EXPECT_GT(w->contactEvaluations(), 0) << law;
+    }
+
+    settings s;
+    s.contactModel = "noSuchLaw";
+    try
+    {
+        contactModel::New(s);
+        ADD_FAILURE() << "no error for an unknown law";
+    }
+    catch (const inputError& e)
+    {
+        const std::string msg(e.what());
+        for (const std::string& law : names)
+        {
+            EXPECT_NE(msg.find(law), std::string::npos) << msg;
         }
     }
 }

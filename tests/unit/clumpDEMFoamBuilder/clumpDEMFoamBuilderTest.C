@@ -485,6 +485,17 @@ TEST(clumpDEMFoamBuilder, badInputErrors)
 
     EXPECT_NE(errorOf("shapes { plate4 { type plate; nElements 0; radius 0.005; } }" + one)
         .find("nElements"), std::string::npos);
+    const std::string unknownType =
+        errorOf("shapes { plate4 { type hexagon; radius 0.005; } }" + one);
+    EXPECT_NE(unknownType.find("unknown type hexagon"), std::string::npos) << unknownType;
+    EXPECT_NE
+    (
+        unknownType.find
+        (
+            "known shapes: " + clumpDEM::shape::kindNames() + " elements"
+        ),
+        std::string::npos
+    ) << unknownType;
     EXPECT_NE(errorOf("shapes { plate4 { type elements; elements ((0 0 0.01 0.005)); } }" + one)
         .find("z offset"), std::string::npos);
     EXPECT_NE(errorOf("blocks ({ shape plate4; material concrete; position (0.5 0.5 0); axis (0 1 0); angle 5; });")

@@ -157,3 +157,38 @@ TEST(clumpDEMShapes, badInputNamesTheShapeAndElement)
     const std::string m4 = message([]{ shape::named("hexagon", 1, 0, 0, "hx", 2, 1); });
     EXPECT_NE(m4.find("unknown kind hexagon"), std::string::npos) << m4;
 }
+
+
+// The named shapes come from one table: every kind (and alias) builds its
+// elements through shape::named, and an unknown kind lists the table
+TEST(clumpDEMShapes, namedShapesComeFromTheTable)
+{
+    const std::string names = shape::kindNames();
+    for (const char* kind : {"plate", "square", "triangle", "cross"})
+    {
+        EXPECT_NE(names.find(kind), std::string::npos) << names;
+    }
+    for (const shapeKind& k : shape::kinds())
+    {
+        const int n = k.counted ? 3 : 0;
+        const shape s = shape::named(k.name, 0.01, 0.03, n, "s", 2, 1);
+        EXPECT_EQ(s.elements().size(), k.centres(0.03, n).size()) << k.name;
+        EXPECT_FALSE(k.description.empty()) << k.name;
+        EXPECT_EQ(shape::findKind(k.name), &k);
+        for (const std::string& alias : k.aliases)
+        {
+            EXPECT_EQ(shape::findKind(alias), &k) << alias;
+        }
+    }
+    EXPECT_EQ(shape::findKind("square2x2"), shape::findKind("square"));
+    EXPECT_EQ(shape::findKind("hexagon"), nullptr);
+    try
+    {
+        shape::named("hexagon", 1, 0, 0, "hx", 2, 1);
+        ADD_FAILURE() << "no error for an unknown kind";
+    }
+    catch (const inputError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find(names), std::string::npos) << e.what();
+    }
+}

@@ -3,8 +3,9 @@
 -------------------------------------------------------------------------------
 Description
     Abstract contact law between two elements (or an element and a wall),
-    selected at run time by name (settings::contactModel) from a table that
-    each law fills from its own folder (as OpenFOAM's run-time selection).
+    selected at run time by name (settings::contactModel, the blockProperties
+    entry dem/contactModel) from a table that each law fills from its own
+    folder, as OpenFOAM's run-time selection.
 
     A law supplies, for a contact with overlap delta > 0, normal approach
     speed vn (> 0 closing), tangential relative velocity vt and tangential
@@ -17,10 +18,31 @@ Description
     no-tension contact: each law maps it to its dimensionless damping by
     inverting its own no-tension relation e(damping) numerically.
 
-Usage
-    std::unique_ptr<contactModel> m = contactModel::New("hertzMindlin", s);
+    A law derives from contactModelKernel<Law> (contactModelKernel.H), which
+    gives it computeForces(): the world's contact loop compiled with the
+    law's inline force(), so that the sub-step makes one virtual call and no
+    virtual call per contact.
 
-    Available: linearSpringDashpot, hertzMindlin (contactModel::names()).
+Usage
+    std::unique_ptr<contactModel> m = contactModel::New(s);  // s.contactModel
+
+    Available: contactModel::names() (the laws registered with
+    addContactModelToTable).
+
+    A new law is one folder contactModels/<law>/ with <law>.H and <law>.C
+    and one line <law>/<law>.C in Make/files:
+    \verbatim
+    class myLaw final : public contactModelKernel<myLaw>
+    {
+    public:
+        static constexpr const char* typeName = "myLaw";
+        explicit myLaw(const settings& s) : contactModelKernel<myLaw>(s) {}
+        // dampingFor, restitutionFor, dampingRatio, coeffs, energy,
+        // maxStiffness (overrides) and an inline non-virtual-call force()
+    };
+    // myLaw.C:
+    addContactModelToTable(myLaw);
+    \endverbatim
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMContactModel_H
@@ -36,6 +58,8 @@ Usage
 
 namespace clumpDEM
 {
+
+class world;
 
 //- Coefficients of one contact (meaning depends on the law); mu: friction
 struct contactCoeffs
@@ -63,7 +87,6 @@ protected:
     //  the end (X = 0 or force = 0) located by interpolation
     static double integratedRestitution(double p, double q, double g);
 
-    //- Damping giving restitution e by bisection of a monotone e(damping)
     //- Damping in [0, gMax] giving restitution e, by bisection of the
     //  monotone decreasing eOf(damping); throws inputError if out of reach
     static double invert
@@ -78,7 +101,8 @@ public:
     //- Name -> constructor table
     static std::map<std::string, constructor>& table();
 
-    //- Registers a law in the table (one static object per law)
+    //- Registers a law in the table (one static object per law, made by
+    //  addContactModelToTable)
     struct adder
     {
         adder(const std::string& name, constructor ctor)
@@ -95,7 +119,13 @@ public:
 
     static std::vector<std::string> names();
 
+    //- The law's name (its typeName)
     virtual std::string type() const = 0;
+
+    //- Contacts and their forces on the blocks of w at the current
+    //  positions, the tangential springs advanced by h (0: evaluate only);
+    //  implemented by contactModelKernel<Law>
+    virtual void computeForces(world& w, double h) const = 0;
 
     //- Dimensionless damping giving the real restitution e
     virtual double dampingFor(double e) const = 0;
@@ -134,6 +164,22 @@ public:
 };
 
 } // End namespace clumpDEM
+
+
+//- Register Law (a contactModelKernel<Law> with a constructor from settings)
+//  under Law::typeName; one line in the law's .C file
+#define addContactModelToTable(Law)                                           \
+    static const ::clumpDEM::contactModel::adder                              \
+        add##Law##ToContactModelTable_                                        \
+        (                                                                     \
+            Law::typeName,                                                    \
+            [](const ::clumpDEM::settings& s)                                 \
+                -> std::unique_ptr<::clumpDEM::contactModel>                  \
+            {                                                                 \
+                return std::make_unique<Law>(s);                              \
+            }                                                                 \
+        )
+
 
 #include <cmath>
 

@@ -2,16 +2,9 @@
 #include <cmath>
 #include <map>
 
-namespace
+namespace clumpDEM
 {
-    clumpDEM::contactModel::adder addHertz
-    (
-        "hertzMindlin",
-        [](const clumpDEM::settings& s) -> std::unique_ptr<clumpDEM::contactModel>
-        {
-            return std::make_unique<clumpDEM::hertzMindlin>(s);
-        }
-    );
+    addContactModelToTable(hertzMindlin);
 }
 
 

@@ -26,20 +26,24 @@ Description
 #ifndef clumpDEMHertzMindlin_H
 #define clumpDEMHertzMindlin_H
 
-#include "contactModel.H"
+#include "contactModelKernel.H"
 
 namespace clumpDEM
 {
 
 class hertzMindlin final
 :
-    public contactModel
+    public contactModelKernel<hertzMindlin>
 {
 public:
 
-    explicit hertzMindlin(const settings& s) : contactModel(s) {}
+    //- Name in the table (settings::contactModel)
+    static constexpr const char* typeName = "hertzMindlin";
 
-    std::string type() const override { return "hertzMindlin"; }
+    explicit hertzMindlin(const settings& s)
+    :
+        contactModelKernel<hertzMindlin>(s)
+    {}
 
     static double restitution(double gamma);
 
@@ -78,7 +82,8 @@ public:
 
 } // End namespace clumpDEM
 
-// Inline: called per contact from the world's templated force loop
+// Inline: called per contact from the world's contact loop
+// (contactModelKernel)
 inline void clumpDEM::hertzMindlin::force
 (
     const contactCoeffs& c, double delta, double vn, const vector& n,

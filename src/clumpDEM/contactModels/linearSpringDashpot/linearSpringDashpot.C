@@ -1,16 +1,9 @@
 #include "linearSpringDashpot.H"
 #include <cmath>
 
-namespace
+namespace clumpDEM
 {
-    clumpDEM::contactModel::adder addLinear
-    (
-        "linearSpringDashpot",
-        [](const clumpDEM::settings& s) -> std::unique_ptr<clumpDEM::contactModel>
-        {
-            return std::make_unique<clumpDEM::linearSpringDashpot>(s);
-        }
-    );
+    addContactModelToTable(linearSpringDashpot);
 }
 
 

@@ -38,20 +38,24 @@ Description
 #ifndef clumpDEMLinearSpringDashpot_H
 #define clumpDEMLinearSpringDashpot_H
 
-#include "contactModel.H"
+#include "contactModelKernel.H"
 
 namespace clumpDEM
 {
 
 class linearSpringDashpot final
 :
-    public contactModel
+    public contactModelKernel<linearSpringDashpot>
 {
 public:
 
-    explicit linearSpringDashpot(const settings& s) : contactModel(s) {}
+    //- Name in the table (settings::contactModel)
+    static constexpr const char* typeName = "linearSpringDashpot";
 
-    std::string type() const override { return "linearSpringDashpot"; }
+    explicit linearSpringDashpot(const settings& s)
+    :
+        contactModelKernel<linearSpringDashpot>(s)
+    {}
 
     //- Real restitution of the no-tension contact (formulas above)
     static double restitution(double zeta);
@@ -94,7 +98,8 @@ public:
 
 } // End namespace clumpDEM
 
-// Inline: called per contact from the world's templated force loop
+// Inline: called per contact from the world's contact loop
+// (contactModelKernel)
 inline void clumpDEM::linearSpringDashpot::force
 (
     const contactCoeffs& c, double delta, double vn, const vector& n,

@@ -1,0 +1,142 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    The contact loop of world, templated on the contact law so that the
+    law's force() is inlined: element positions, neighbour-list rebuild when
+    an element moved more than half the skin, overlap and normal of every
+    listed pair, the law's force at the middle of the overlap, its sum into
+    the blocks' forces and torques (about their centres of mass).
+
+    Instantiated by contactModelKernel<Law>::computeForces (one per law).
+\*---------------------------------------------------------------------------*/
+
+#ifndef clumpDEMWorldContactsTemplates_C
+#define clumpDEMWorldContactsTemplates_C
+
+#include "world.H"
+#include <cmath>
+
+template<class Law>
+inline void clumpDEM::world::contactForce
+(
+    const Law& law, int bi, int bj, const vector& n, const vector& p,
+    contact& c, double h
+)
+{
+    // Relative velocity of i to j at the contact point; n points from i to j
+    const block& ki = blocks_[bi];
+    vector rel = ki.v + ki.omega.cross(p - ki.x);
+    if (bj >= 0)
+    {
+        const block& kj = blocks_[bj];
+        rel -= kj.v + kj.omega.cross(p - kj.x);
+    }
+    const double vn = rel.dot(n);
+    const vector vt = rel - vn*n;
+
+    double Fn;
+    vector Ft;
+    law.force(c.c, c.delta, vn, n, vt, c.xi, h, Fn, Ft);
+    ++nContactEvaluations_;
+
+    const vector F = Ft - Fn*n;          // on element i
+    force_[bi] += F;
+    torque_[bi] += (p - ki.x).cross(F);
+    if (bj >= 0)
+    {
+        force_[bj] -= F;
+        torque_[bj] -= (p - blocks_[bj].x).cross(F);
+    }
+}
+
+
+template<class Law>
+void clumpDEM::world::computeForcesWith(const Law& law, double h)
+{
+    const int nb = nBlocks();
+    const bool twoD = settings_.nDim == 2;
+
+    // Element world positions, once per sub-step, and how far they moved
+    // since the neighbour list was built
+    const double half = 0.5*settings_.neighbourSkin*maxRadius_;
+    bool moved = rebuild_ || int(elementPositionAtBuild_.size()) != nElements();
+    for (int b = 0; b < nb; ++b)
+    {
+        force_[b].setZero();
+        torque_[b].setZero();
+        const tensor& R = rotation_[b];
+        const vector& x = blocks_[b].x;
+        for (int i = blockStart_[b]; i < blockStart_[b + 1]; ++i)
+        {
+            elementPosition_[i] = x + R*elementOffset_[i];
+        }
+    }
+    if (!moved)
+    {
+        for (int i = 0; i < nElements(); ++i)
+        {
+            if ((elementPosition_[i] - elementPositionAtBuild_[i]).squaredNorm() > half*half)
+            {
+                moved = true;
+                break;
+            }
+        }
+    }
+    if (moved) buildNeighbours();
+
+    int nActive = 0;
+    for (neighbour& e : neighbours_)
+    {
+        const vector& pi = elementPosition_[e.i];
+        vector n;
+        double delta;
+        if (e.j >= 0)
+        {
+            const vector d = elementPosition_[e.j] - pi;
+            const double d2 = d.squaredNorm();
+            if (d2 >= e.contactDistance*e.contactDistance)
+            {
+                e.active = false;
+                continue;
+            }
+            const double dist = std::sqrt(d2);
+            delta = e.contactDistance - dist;
+            n = dist > 0 ? vector(d/dist) : vector::UnitX();
+        }
+        else
+        {
+            const wall& wl = walls_[-1 - e.j];
+            delta = e.reachI - (pi - wl.point).dot(wl.normal);
+            if (delta <= 0)
+            {
+                e.active = false;
+                continue;
+            }
+            n = -wl.normal;
+        }
+        if (!e.active)
+        {
+            // A new contact: no history
+            e.c = contact{e.j, vector::Zero(), 0, coeffsFor(e.i, e.j)};
+            e.active = true;
+        }
+        e.c.delta = delta;
+        const vector p = pi + (e.reachI - 0.5*delta)*n;
+        contactForce(law, e.blockI, e.blockJ, n, p, e.c, h);
+        ++nActive;
+    }
+    nActiveContacts_ = nActive;
+
+    if (twoD)
+    {
+        for (int b = 0; b < nb; ++b)
+        {
+            force_[b].z() = 0;
+            torque_[b].x() = 0;
+            torque_[b].y() = 0;
+        }
+    }
+}
+
+#endif
