@@ -20,6 +20,8 @@ again. series() joins them: each table is used up to the first row of the
 next one (the continuation replaces what it overlaps).
 
     read(path, names=None)      Table of one file
+    rawSet(path, field)         OpenFOAM's raw sample set (x y z field or
+                                field_x field_y field_z)
     series(folder, filename)    Table joined over folder/<start>/filename
     table(case_or_path, name)   a file, or the series of
                                 <case>/postProcessing/<name>/*/<file>
@@ -164,6 +166,17 @@ def read(path, names=None):
         raise MissingData('%s: %d columns, %d names given'
                           % (path, width, len(names)))
     return Table(names, rows, header, comments, path)
+
+
+def rawSet(path, field):
+    """OpenFOAM's raw sample set of one field along an xyz axis (no header
+    line): columns x y z and field (a scalar) or field_x field_y field_z."""
+    with open(path) as f:
+        width = next((len(l.split()) for l in f
+                      if l.strip() and not l.startswith('#')), 0)
+    names = ['x', 'y', 'z'] + ([field] if width == 4 else
+                               [field + '_x', field + '_y', field + '_z'])
+    return read(path, names)
 
 
 def parts(path):

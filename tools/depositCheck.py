@@ -71,8 +71,9 @@ def main(argv=None):
     L = float(header.get('L', 1.0))
     vRest = args.rest_speed or rest_speed(case, 0.005)
 
-    tEnd = rows[-1, 0]
-    last = rows[rows[:, 0] == tEnd]
+    time = rows[:, names.index('Time')]
+    tEnd = time[-1]
+    last = rows[time == tEnd]
 
     circles, owner, moving = [], [], 0
     xs = last[:, names.index('x')]

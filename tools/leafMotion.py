@@ -29,53 +29,25 @@ reverse): the threshold is 2 degrees for the tilt and 0.005 U for vx, so that
 noise about zero is not counted.
 """
 import argparse
-import glob
 import os
 import sys
 
 import numpy as np
 
-
-def read_table(path):
-    """Header key/values and the rows of a postProcessing table."""
-    header, names, rows = {}, None, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith('#'):
-                text = line[1:].strip()
-                if ':' in text and not text.startswith('Time'):
-                    key, _, value = text.partition(':')
-                    header[key.strip()] = value.strip()
-                if text.startswith('Time'):
-                    names = text.split()
-                continue
-            parts = line.split()
-            if parts:
-                rows.append([float(p) for p in parts])
-    if names is None:
-        raise SystemExit('leafMotion: no column names in ' + path)
-    return header, names, np.array(rows)
+import blockTables
 
 
 def joined(case, name, filename):
-    """The table of a function object over all start times of the case."""
-    paths = sorted(glob.glob(os.path.join(case, 'postProcessing', name, '*',
-                                          filename)),
-                   key=lambda p: float(os.path.basename(os.path.dirname(p))))
-    if not paths:
+    """(header, names, rows) of a function object's table over all start
+    times of the case (tools/blockTables.py), or None."""
+    try:
+        t = blockTables.series(os.path.join(case, 'postProcessing', name),
+                               filename)
+    except blockTables.MissingData:
         return None
-    header, names, data = None, None, []
-    for p in paths:
-        h, n, d = read_table(p)
-        if d.size == 0:
-            continue
-        header, names = h, n
-        if data:
-            data = [x[x[:, 0] < d[0, 0]] for x in data]
-        data.append(d)
-    if not data:
+    if not len(t):
         return None
-    return header, names, np.vstack(data)
+    return t.header, t.names, t.array()
 
 
 def reversals(signal, threshold):

@@ -54,7 +54,7 @@ from matplotlib.collections import PatchCollection   # noqa: E402
 from matplotlib.patches import Circle      # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import postProcessingSeries as series      # noqa: E402
+import blockTables                         # noqa: E402
 
 WHATS = ['trajectory', 'tilt', 'spectrum', 'pksgs', 'nearbed', 'mound']
 COLOURS = ['tab:blue', 'tab:red', 'tab:green', 'tab:purple']
@@ -65,51 +65,16 @@ class MissingData(Exception):
 
 
 # ----------------------------------------------------------------- reading
-_float = series.start_time     # a time folder's name as a number, or None
+# (tools/blockTables.py: every table by column name, joined over the start
+# times of a continued run)
+_float = blockTables.start_time  # a time folder's name as a number, or None
 
 
 def read_table(path):
     """(header dict, header lines, column names, rows) of a postProcessing
     table written by OpenFOAM's writeFile."""
-    header, lines, names, rows = {}, [], None, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith('#'):
-                text = line[1:].strip()
-                lines.append(text)
-                if text.startswith('Time') or text.startswith('s '):
-                    names = text.split()
-                elif ':' in text:
-                    key, _, value = text.partition(':')
-                    header[key.strip()] = value.strip()
-                continue
-            if line.strip():
-                rows.append([float(x) for x in line.split()])
-    width = max((len(r) for r in rows), default=0)
-    rows = [r for r in rows if len(r) == width]
-    return header, lines, names, np.array(rows).reshape(len(rows), width)
-
-
-def read_segments(path):
-    """A table whose header is repeated after '# ===' breaks (PkSGS with
-    automatic bands writes new edges when its max is reached): a list of
-    (edges, rows), the rows of each part using its edges."""
-    parts, edges, rows = [], None, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith('#'):
-                text = line[1:].strip()
-                if text.startswith('edges'):
-                    if rows:
-                        parts.append((edges, np.array(rows)))
-                        rows = []
-                    edges = np.array([float(x) for x in text.split()[1:]])
-                continue
-            if line.strip():
-                rows.append([float(x) for x in line.split()])
-    if rows:
-        parts.append((edges, np.array(rows)))
-    return parts
+    t = blockTables.read(path)
+    return t.header, t.comments, t.names, t.array()
 
 
 def start_dirs(case, filename):
@@ -118,36 +83,21 @@ def start_dirs(case, filename):
     out = {}
     base = os.path.join(case, 'postProcessing')
     for name in sorted(os.listdir(base)) if os.path.isdir(base) else []:
-        folder = os.path.join(base, name)
-        if os.path.isdir(folder):
-            paths = [p for _, p in series.segments(folder, filename)]
-            if paths:
-                out[name] = paths
+        paths = [p for _, p in blockTables.segments(os.path.join(base, name),
+                                                    filename)]
+        if paths:
+            out[name] = paths
     return out
 
 
 def joined_table(case, filename, name=None):
-    """A table joined over the start times of a restarted run
-    (postProcessingSeries.join: later start times replace the rows they
-    overlap)."""
-    found = start_dirs(case, filename)
-    if not found:
-        raise MissingData('%s: no postProcessing/*/*/%s' % (case, filename))
-    if name is None:
-        # the first function object (by name) whose table has rows
-        withRows = [n for n in sorted(found)
-                    if any(len(read_table(p)[3]) for p in found[n])]
-        name = withRows[0] if withRows else sorted(found)[0]
-    header, lines, names, tables = {}, [], None, []
-    for p in found[name]:
-        h, l, n, r = read_table(p)
-        header.update(h)
-        lines = lines or l
-        names = names or n
-        tables.append(r)
-    width = max((t.shape[1] for t in tables), default=0)
-    rows = series.join(t for t in tables if t.shape[1] == width)
-    return header, lines, names, np.array(rows).reshape(len(rows), width)
+    """A table joined over the start times of a restarted run (later start
+    times replace the rows they overlap): (header, lines, names, rows)."""
+    try:
+        t = blockTables.table(case, filename, name)
+    except blockTables.MissingData as e:
+        raise MissingData(str(e))
+    return t.header, t.comments, t.names, t.array()
 
 
 def column(names, rows, key):
@@ -259,7 +209,7 @@ def fig_trajectory(cases, args, out):
     for i, case in enumerate(cases):
         L, U, T, dl = scales(case, args)
         _, names, rows, el = block_rows(case, args.block)
-        t = rows[:, 0]
+        t = column(names, rows, 'Time')
         x = np.stack([column(names, rows, k) for k in 'xyz'], axis=1)
         colour = COLOURS[i % len(COLOURS)]
         ax.plot(x[:, 0] / L, x[:, 1] / L, '-', lw=0.8, color=colour,
@@ -292,7 +242,8 @@ def fig_tilt(cases, args, out):
     for i, case in enumerate(cases):
         L, U, T, dl = scales(case, args)
         _, names, rows, _ = block_rows(case, args.block)
-        ax.plot(rows[:, 0] / T, tilt(names, rows), color=COLOURS[i % 4],
+        ax.plot(column(names, rows, 'Time') / T, tilt(names, rows),
+                color=COLOURS[i % 4],
                 label=label_of(case, i, args))
     ax.set_xlabel(units(dl, 't / T  (T = L/U)', 't [s]'))
     ax.set_ylabel('tilt angle [deg]')
@@ -330,7 +281,7 @@ def fig_spectrum(cases, args, out):
     for i, case in enumerate(cases):
         L, U, T, dl = scales(case, args)
         _, _, names, rows = joined_table(case, 'strainRateStatistics.dat')
-        t = rows[:, 0]
+        t = column(names, rows, 'Time')
         s = column(names, rows, 'mean(magS)')
         keep = t / T >= (args.tmin or -np.inf)
         t, s = t[keep], s[keep]
@@ -346,18 +297,40 @@ def fig_spectrum(cases, args, out):
     finish(fig, [ax], out, 'spectrum')
 
 
+class Distribution(object):
+    """The rows of one band set of a PkSGS distribution table: time, below,
+    bands (rows x bands), above, by column name."""
+
+    def __init__(self, names, rows):
+        col = names.index
+        self.names, self.rows = names, rows
+        self.time = rows[:, col('Time')]
+        self.below = rows[:, col('below')]
+        self.above = rows[:, col('above')]
+        self.bands = rows[:, [col(n) for n in names if n.startswith('band')]]
+
+    def before(self, t0):
+        """The rows before t0."""
+        return Distribution(self.names, self.rows[self.time < t0])
+
+    def __len__(self):
+        return len(self.rows)
+
+
 def pksgs_parts(case):
-    """(edges, rows) parts of PkSGSDistribution.dat over the start times of
-    a restarted run (later start times replace the rows they overlap)."""
+    """(edges, Distribution) parts of PkSGSDistribution.dat over the start
+    times of a restarted run (later start times replace the rows they
+    overlap)."""
     found = start_dirs(case, 'PkSGSDistribution.dat')
     parts = []
     for name in sorted(found):
         for p in found[name]:
-            new = [(e, r) for e, r in read_segments(p) if e is not None]
+            new = [(e, Distribution(t.names, t.array()))
+                   for e, t in blockTables.parts(p) if e is not None]
             if new:
-                t0 = new[0][1][0, 0]
-                parts = [(e, r[r[:, 0] < t0]) for e, r in parts]
-                parts = [(e, r) for e, r in parts if len(r)] + new
+                t0 = new[0][1].time[0]
+                parts = [(e, d.before(t0)) for e, d in parts]
+                parts = [(e, d) for e, d in parts if len(d)] + new
         if parts:
             return parts
     raise MissingData(case + ': no PkSGSDistribution.dat with bands and rows')
@@ -371,24 +344,25 @@ def fig_pksgs(cases, args, out):
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
     logb = all(e[0] > 0 and np.allclose(np.diff(np.log(e)),
                                         np.log(e[1] / e[0])) for e, _ in parts)
-    vmax = max(np.max(r[:, 2:-1]) for _, r in parts)
+    vmax = max(np.max(d.bands) for _, d in parts)
     allRows = []
-    for j, (edges, rows) in enumerate(parts):
-        t = rows[:, 0] / T
-        nxt = parts[j + 1][1][0, 0] / T if j + 1 < len(parts) else None
+    for j, (edges, d) in enumerate(parts):
+        t = d.time / T
+        nxt = parts[j + 1][1].time[0] / T if j + 1 < len(parts) else None
         step = (t[-1] - t[-2]) if len(t) > 1 else (
             (nxt - t[0]) if nxt else 1.0)
         tt = np.concatenate([t, [nxt if nxt else t[-1] + step]])
-        mesh = a1.pcolormesh(tt, edges / Pscale, rows[:, 2:-1].T,
+        mesh = a1.pcolormesh(tt, edges / Pscale, d.bands.T,
                              cmap='viridis', shading='flat', vmin=0,
                              vmax=vmax)
-        for r in rows:
-            allRows.append((edges, r))
+        for k in range(len(d)):
+            allRows.append((edges, (d.time[k], d.below[k], d.bands[k],
+                                    d.above[k])))
     if logb:
         a1.set_yscale('log')
     a1.set_ylim(min(e[0] for e, _ in parts) / Pscale,
                 max(e[-1] for e, _ in parts) / Pscale)
-    a1.set_xlim(parts[0][1][0, 0] / T, tt[-1])
+    a1.set_xlim(parts[0][1].time[0] / T, tt[-1])
     fig.colorbar(mesh, ax=a1, label='fraction of cells')
     a1.set_xlabel(units(dl, 't / T', 't [s]'))
     a1.set_ylabel(units(dl, 'P_kSGS L / U^3', 'P_kSGS [m^2/s^3]'))
@@ -398,14 +372,14 @@ def fig_pksgs(cases, args, out):
                  fontsize=9)
     picks = np.unique(np.linspace(0, len(allRows) - 1, 4).round().astype(int))
     for j, k in enumerate(picks):
-        edges, r = allRows[k]
+        edges, (time, below, bands, above) = allRows[k]
         centres = (np.sqrt(edges[1:] * edges[:-1]) if logb
                    else 0.5 * (edges[1:] + edges[:-1]))
-        a2.plot(centres / Pscale, r[2:-1], 'o-', ms=3,
+        a2.plot(centres / Pscale, bands, 'o-', ms=3,
                 color=plt.cm.plasma(j / max(1, len(picks) - 1) * 0.85),
                 label='%s (below %.2g, above %.2g)'
-                % (('t/T = %.3g' % (r[0] / T)) if dl else
-                   ('t = %.3g s' % r[0]), r[1], r[-1]))
+                % (('t/T = %.3g' % (time / T)) if dl else
+                   ('t = %.3g s' % time), below, above))
     if logb:
         a2.set_xscale('log')
     a2.set_xlabel(a1.get_ylabel())
@@ -431,16 +405,18 @@ def fig_nearbed(cases, args, out):
     for i, case in enumerate(cases):
         L, U, T, dl = scales(case, args)
         path, t = nearbed_file(case, args.time)
-        d = np.loadtxt(path, ndmin=2)
-        if d.shape[1] < 6:
+        try:
+            d = blockTables.rawSet(path, 'U')
+            d.col('U_y')
+        except blockTables.MissingData:
             raise MissingData(path + ': expected columns x y z Ux Uy Uz')
         lab = label_of(case, i, args)
         tl = ('t/T = %.3g' % (float(t) / T)) if dl else ('t = %s s' % t)
-        ax.plot(d[:, 0] / L, d[:, 3] / U, '-', color=COLOURS[i % 4],
+        ax.plot(d['x'] / L, d['U_x'] / U, '-', color=COLOURS[i % 4],
                 label='%s horizontal u (%s)' % (lab, tl))
-        ax.plot(d[:, 0] / L, d[:, 4] / U, '--', color=COLOURS[i % 4],
+        ax.plot(d['x'] / L, d['U_y'] / U, '--', color=COLOURS[i % 4],
                 label='%s vertical v' % lab)
-        height = np.median(d[:, 1])
+        height = np.median(d['y'])
     ax.axhline(0, color='k', lw=0.5)
     ax.set_xlabel(units(dl, 'x / L', 'x [m]'))
     ax.set_ylabel(units(dl, 'velocity / U', 'velocity [m/s]'))
@@ -459,13 +435,13 @@ def fig_mound(cases, args, out):
             raise MissingData(case + ': no postProcessing/*/<time>/profile.dat')
         base = os.path.dirname(os.path.dirname(files[0]))
         t = time_dir(base, args.time)
-        _, _, _, prof = read_table(os.path.join(base, t, 'profile.dat'))
+        prof = blockTables.read(os.path.join(base, t, 'profile.dat'))
         colour = COLOURS[i % 4]
         text = label_of(case, i, args)
         try:
             _, _, names, rows = joined_table(case, 'depositProfile.dat',
                                              os.path.basename(base))
-            r = rows[np.argmin(abs(rows[:, 0] - float(t)))]
+            r = rows[np.argmin(abs(column(names, rows, 'Time') - float(t)))]
             g = dict(zip(names, r))
             u = units(dl, 'L', 'm')
             text += ': peak %.3g %s, width %.3g %s, repose %.1f deg ' \
@@ -476,10 +452,10 @@ def fig_mound(cases, args, out):
         if len(prof):
             # samples are bin centres: close the outline on the bed at the
             # footprint's ends (half a sample beyond the first and last)
-            h = 0.5 * (prof[1, 0] - prof[0, 0]) if len(prof) > 1 else 0
-            sx = np.concatenate([[prof[0, 0] - h], prof[:, 0],
-                                 [prof[-1, 0] + h]]) / L
-            sh = np.concatenate([[0], prof[:, 1], [0]]) / L
+            ps, pH = prof['s'], prof['H']
+            h = 0.5 * (ps[1] - ps[0]) if len(prof) > 1 else 0
+            sx = np.concatenate([[ps[0] - h], ps, [ps[-1] + h]]) / L
+            sh = np.concatenate([[0], pH, [0]]) / L
             ax.fill_between(sx, sh, color=colour, alpha=0.35)
             ax.plot(sx, sh, color=colour, label=text)
         else:

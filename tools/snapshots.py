@@ -30,6 +30,7 @@ from matplotlib.collections import PatchCollection      # noqa: E402
 from matplotlib.patches import Circle                   # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blockTables                                      # noqa: E402
 import plotBlockSettling as pbs                         # noqa: E402
 
 
@@ -80,7 +81,7 @@ def circles_at(names, rows, elements, t):
         sel = rows[bcol == b]
         if not len(sel):
             continue
-        row = sel[np.argmin(np.abs(sel[:, 0] - t))]
+        row = sel[np.argmin(np.abs(sel[:, names.index('Time')] - t))]
         centre = np.array([row[names.index(k)] for k in 'xyz'])
         world = centre + pbs.rotate(names, row, el[:, :3])
         out.extend((p[0], p[1], r) for p, r in zip(world, el[:, 3]))
@@ -92,8 +93,8 @@ def peak_near_bed(case):
     for t in written_times(case):
         for p in glob.glob(os.path.join(case, 'postProcessing', '*', t,
                                         '*_U.xy')):
-            d = np.loadtxt(p, ndmin=2)
-            speed = np.hypot(d[:, 3], d[:, 4]).max()
+            d = blockTables.rawSet(p, 'U')
+            speed = np.hypot(d['U_x'], d['U_y']).max()
             if speed > best:
                 best, bestTime = speed, t
     if bestTime is None:
