@@ -15,6 +15,10 @@ series a blockSettlingFoam log prints, and the pass/fail report.
                                    correction]}
     c = checks.Report(); c.fail(msg) (prints FAIL: msg); c.done() prints
     PASS or FAILED and returns the exit status
+    checks.initialAcceleration(c, aNum, a0, ref, note='')
+                                   the disk's initial acceleration aNum over
+                                   the inviscid a0 within 5 % of the stored
+                                   ref and at most 1.02
 """
 import math
 import re
@@ -73,3 +77,10 @@ class Report(object):
     def done(self):
         print('PASS' if self.ok else 'FAILED')
         return 0 if self.ok else 1
+
+
+def initialAcceleration(report, aNum, a0, ref, note=''):
+    print('initial acceleration %.5g m/s2%s = %.4f of %.5g' % (aNum, note, aNum/a0, a0))
+    lo, hi = 0.95*ref, min(1.05*ref, 1.02)
+    if not (lo <= aNum/a0 <= hi):
+        report.fail('initial acceleration ratio %.4f, allowed [%.4f, %.4f]' % (aNum/a0, lo, hi))

@@ -12,11 +12,7 @@ rise = rows[-1].y - 0.02
 vmin = min(r.vy for r in rows)
 drift = max(abs(r.x - 0.01) for r in rows)
 c = checks.Report()
-print('initial acceleration %.5g m/s2 (upward) = %.4f of %.5g' % (aNum, aNum/a0, a0))
-ref = 0.7360
-lo, hi = 0.95*ref, min(1.05*ref, 1.02)
-if not (lo <= aNum/a0 <= hi):
-    c.fail('initial acceleration ratio %.4f, allowed [%.4f, %.4f]' % (aNum/a0, lo, hi))
+checks.initialAcceleration(c, aNum, a0, 0.7360, ' (upward)')
 print('rise at t = %.3g s: %.4g m = %.3g d, smallest vertical velocity %.3g m/s' % (rows[-1].time, rise, rise/d, vmin))
 if not (rise > 2*d and vmin > 0):
     c.fail('rise %.3g d (allowed > 2), smallest v %.3g (allowed > 0)' % (rise/d, vmin))

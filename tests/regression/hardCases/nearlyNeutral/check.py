@@ -12,11 +12,7 @@ aNum = -rows[4].vy/rows[4].time
 vEnd = rows[-1].vy
 drift = max(abs(r.x - 0.01) for r in rows)
 c = checks.Report()
-print('initial acceleration %.5g m/s2 = %.4f of %.5g' % (aNum, aNum/a0, a0))
-ref = 0.7886
-lo, hi = 0.95*ref, min(1.05*ref, 1.02)
-if not (lo <= aNum/a0 <= hi):
-    c.fail('initial acceleration ratio %.4f, allowed [%.4f, %.4f]' % (aNum/a0, lo, hi))
+checks.initialAcceleration(c, aNum, a0, 0.7886)
 print('fall velocity at t = %.3g s: %.5g m/s = %.4f u_ref' % (rows[-1].time, -vEnd, -vEnd/uRef))
 if not (0.18 <= -vEnd/uRef <= 0.35):
     c.fail('fall velocity %.4f u_ref, allowed [0.18, 0.35]' % (-vEnd/uRef))
