@@ -215,12 +215,11 @@ def main(case):
     rows = table(case, 'strainRateFluid', 'strainRateStatistics.dat')
     if len(rows):
         last = rows.last()
-        check('fluid-weighted fluidVolume rel. error',
-              last['fluidVolume'] / (V * w.sum()) - 1, -TOL, TOL)
-        check('fluid-weighted mean|S| rel. error',
-              last['mean(magS)'] / (np.sum(w * magS) / w.sum()) - 1, -TOL, TOL)
-        check('fluid-weighted mean nut rel. error',
-              last['mean(nut)'] / (np.sum(w * nut) / w.sum()) - 1, -TOL, TOL)
+        for what, key, ref in (('fluidVolume', 'fluidVolume', V * w.sum()),
+                               ('mean|S|', 'mean(magS)', np.sum(w * magS) / w.sum()),
+                               ('mean nut', 'mean(nut)', np.sum(w * nut) / w.sum())):
+            check('fluid-weighted %s rel. error' % what, last[key] / ref - 1,
+                  -TOL, TOL)
         check('fluid-weighted mean|S| differs from the plain mean',
               abs(last['mean(magS)'] / magS.mean() - 1), 1e-3, 1)
 
