@@ -29,16 +29,16 @@ void clumpDEM::cellList::build
         long long nc = 1;
         for (int d = 0; d < 3; ++d)
         {
-            n_[d] = d < nDim_ ? int(std::floor((hi[d] - lo[d])/h)) + 1 : 1;
-            nc *= n_[d];
+            nCells_[d] = d < nDim_ ? int(std::floor((hi[d] - lo[d])/h)) + 1 : 1;
+            nc *= nCells_[d];
         }
         if (nc <= maxCells) break;
         h *= 1.5;
     }
     origin_ = lo;
-    invH_ = 1/h;
+    inverseCellSize_ = 1/h;
 
-    const int nCells = n_[0]*n_[1]*n_[2];
+    const int nCells = nCells_[0]*nCells_[1]*nCells_[2];
     start_.assign(nCells + 1, 0);
     cellOf_.resize(np);
     items_.resize(np);
@@ -47,7 +47,7 @@ void clumpDEM::cellList::build
         int c[3] = {0, 0, 0};
         for (int d = 0; d < nDim_; ++d)
         {
-            c[d] = std::min(n_[d] - 1, int((pts[i][d] - origin_[d])*invH_));
+            c[d] = std::min(nCells_[d] - 1, int((pts[i][d] - origin_[d])*inverseCellSize_));
         }
         const int ci = index(c[0], c[1], c[2]);
         cellOf_[i] = ci;

@@ -22,35 +22,50 @@ namespace clumpDEM
 
 class cellList
 {
-    int nDim_ = 3;
-    vector origin_ = vector::Zero();
-    double invH_ = 1;
-    int n_[3] = {1, 1, 1};
-    std::vector<int> start_;   // nCells + 1
-    std::vector<int> items_;   // point indices sorted by cell
-    std::vector<int> cellOf_;  // cell of each point
+    //- Points of cell c: items_[start_[c]] .. items_[start_[c + 1] - 1]
+    std::vector<int> start_;
+
+    //- Point indices sorted by cell
+    std::vector<int> items_;
+
+    //- Cell of each point
+    std::vector<int> cellOf_;
+
+    //- Work array of the counting sort
     std::vector<int> scratch_;
+
+    //- 2 or 3 (2: one layer of cells in z)
+    int nDim_ = 3;
+
+    //- Lower corner of the cells
+    vector origin_ = vector::Zero();
+
+    //- 1/(cell side)
+    double inverseCellSize_ = 1;
+
+    //- Number of cells in x, y, z
+    int nCells_[3] = {1, 1, 1};
 
 public:
 
     //- Bin the points; minSize: smallest cell side allowed
     void build(const std::vector<vector>& pts, double minSize, int nDim);
 
-    int nx() const { return n_[0]; }
-    int ny() const { return n_[1]; }
-    int nz() const { return n_[2]; }
+    int nx() const { return nCells_[0]; }
+    int ny() const { return nCells_[1]; }
+    int nz() const { return nCells_[2]; }
 
     //- Cell index of point i and its integer coordinates
     int cellOf(int i) const { return cellOf_[i]; }
     void ijk(int c, int& i, int& j, int& k) const
     {
-        i = c % n_[0];
-        j = (c / n_[0]) % n_[1];
-        k = c / (n_[0]*n_[1]);
+        i = c % nCells_[0];
+        j = (c / nCells_[0]) % nCells_[1];
+        k = c / (nCells_[0]*nCells_[1]);
     }
     int index(int i, int j, int k) const
     {
-        return i + n_[0]*(j + n_[1]*k);
+        return i + nCells_[0]*(j + nCells_[1]*k);
     }
 
     //- Points of cell c: items()[start(c)] .. items()[start(c+1) - 1]

@@ -16,6 +16,23 @@ Description
 #include "shape.H"
 #include <cmath>
 
+namespace
+{
+
+//- Centres given in units of the spacing s
+std::vector<clumpDEM::vector> scaled
+(
+    std::vector<clumpDEM::vector> unitCentres,
+    double s
+)
+{
+    for (clumpDEM::vector& c : unitCentres) c *= s;
+    return unitCentres;
+}
+
+} // End anonymous namespace
+
+
 const std::vector<clumpDEM::shapeKind>& clumpDEM::shape::kinds()
 {
     static const std::vector<shapeKind> table
@@ -48,12 +65,14 @@ const std::vector<clumpDEM::shapeKind>& clumpDEM::shape::kinds()
             "3 at the corners of an equilateral triangle of side spacing",
             [](double s, int)
             {
-                return std::vector<vector>
-                {
-                    vector(0, 0, 0),
-                    vector(s, 0, 0),
-                    vector(0.5*s, 0.5*std::sqrt(3.0)*s, 0)
-                };
+                return scaled
+                (
+                    {
+                        vector(0, 0, 0), vector(1, 0, 0),
+                        vector(0.5, 0.5*std::sqrt(3.0), 0)
+                    },
+                    s
+                );
             }
         },
         {
@@ -61,14 +80,14 @@ const std::vector<clumpDEM::shapeKind>& clumpDEM::shape::kinds()
             "5: one at the centre, 4 at distance spacing along +-x, +-y",
             [](double s, int)
             {
-                return std::vector<vector>
-                {
-                    vector(0, 0, 0),
-                    vector(s, 0, 0),
-                    vector(-s, 0, 0),
-                    vector(0, s, 0),
-                    vector(0, -s, 0)
-                };
+                return scaled
+                (
+                    {
+                        vector(0, 0, 0), vector(1, 0, 0), vector(-1, 0, 0),
+                        vector(0, 1, 0), vector(0, -1, 0)
+                    },
+                    s
+                );
             }
         }
     };

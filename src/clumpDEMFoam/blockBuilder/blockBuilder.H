@@ -228,11 +228,11 @@ class blockBuilder
         (
             const clumpDEM::world& w,
             const clumpDEM::shape& s,
-            const clumpDEM::vector& x,
-            const clumpDEM::quaternion& q,
-            const polyMesh* mesh,
-            const scalar tolerance,
-            const scalar gap = 0
+            const clumpDEM::vector& x,      // centre of mass
+            const clumpDEM::quaternion& q,  // orientation
+            const polyMesh* mesh,           // nullptr: no mesh check
+            const scalar tolerance,         // allowed overlap / radius
+            const scalar gap = 0            // clearance between surfaces
         ) const;
 
         //- The planes of the walls sub-dictionary

@@ -19,9 +19,10 @@ Description
     inverting its own no-tension relation e(damping) numerically.
 
     A law derives from contactModelKernel<Law> (contactModelKernel.H), which
-    gives it computeForces(): the world's contact loop compiled with the
-    law's inline force(), so that the sub-step makes one virtual call and no
-    virtual call per contact.
+    gives it force() (the law's normal force and tangential coefficients at
+    the overlap, the no-tension clip and the slider) and computeForces():
+    the world's contact loop compiled for the law with force() inlined, so
+    that the sub-step makes one virtual call and none per contact.
 
 Usage
     std::unique_ptr<contactModel> m = contactModel::New(s);  // s.contactModel
@@ -37,8 +38,13 @@ Usage
     public:
         static constexpr const char* typeName = "myLaw";
         explicit myLaw(const settings& s) : contactModelKernel<myLaw>(s) {}
-        // dampingFor, restitutionFor, dampingRatio, coeffs, energy,
-        // maxStiffness (overrides) and an inline non-virtual-call force()
+        static double restitution(double damping);
+        static double normalForce   // inline: before the no-tension clip
+        (
+            const contactCoeffs& c, double delta, double vn,
+            double& kt, double& ct  // tangential stiffness and damping
+        );
+        // overrides: dampingFor, dampingRatio, coeffs, energy, maxStiffness
     };
     // myLaw.C:
     addContactModelToTable(myLaw);
@@ -140,13 +146,6 @@ public:
     virtual contactCoeffs coeffs
     (
         const materialPair& mp, double Rstar, double mstar
-    ) const = 0;
-
-    //- Normal force magnitude (>= 0) and tangential force; updates xi
-    virtual void force
-    (
-        const contactCoeffs& c, double delta, double vn, const vector& n,
-        const vector& vt, vector& xi, double h, double& Fn, vector& Ft
     ) const = 0;
 
     //- Elastic energy stored in the contact

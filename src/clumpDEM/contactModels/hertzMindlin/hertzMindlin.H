@@ -45,55 +45,55 @@ public:
         contactModelKernel<hertzMindlin>(s)
     {}
 
+    //- Real restitution of the no-tension contact with damping gamma:
+    //  X'' = -X^(3/2) - sqrt(3/2) gamma X^(1/4) X' integrated (RK4)
     static double restitution(double gamma);
 
+    //- gamma giving the real restitution e (bisection, cached per e)
     double dampingFor(double e) const override;
-    double restitutionFor(double gamma) const override
-    {
-        return restitution(gamma);
-    }
 
+    //- zeta = gamma/2 (the damping ratio of the tangent stiffness)
     double dampingRatio(double gamma) const override
     {
         return 0.5*gamma;
     }
 
+    //- Sn = 2 E* sqrt(R* delta_max) at Hertz's largest overlap of an
+    //  impact at v
+    double maxStiffness
+    (
+        const materialPair& mp, double Rstar, double mstarStiff, double v
+    ) const override;
+
+    //- kn = (4/3) E* sqrt(R*), cn = gamma sqrt(2 m* E* sqrt(R*)),
+    //  kt = 8 G* sqrt(R*), ct = gamma sqrt(m* kt), mu (scaled by powers
+    //  of delta in normalForce)
     contactCoeffs coeffs
     (
         const materialPair& mp, double Rstar, double mstar
     ) const override;
 
-    void force
+    //- kn delta^(3/2) + cn delta^(1/4) vn (before the no-tension clip);
+    //  the tangential spring kt delta^(1/2) and damping ct delta^(1/4)
+    static double normalForce
     (
-        const contactCoeffs& c, double delta, double vn, const vector& n,
-        const vector& vt, vector& xi, double h, double& Fn, vector& Ft
-    ) const override;
+        const contactCoeffs& c, double delta, double vn,
+        double& kt, double& ct
+    )
+    {
+        const double s = std::sqrt(delta), q = std::sqrt(s);
+        kt = c.kt*s;
+        ct = c.ct*q;
+        return c.kn*delta*s + c.cn*q*vn;
+    }
 
+    //- (2/5) kn delta^(5/2) + (1/2) kt delta^(1/2) |xi|^2
     double energy
     (
         const contactCoeffs& c, double delta, const vector& xi
     ) const override;
-
-    double maxStiffness
-    (
-        const materialPair& mp, double Rstar, double mstarStiff, double v
-    ) const override;
 };
 
 } // End namespace clumpDEM
-
-// Inline: called per contact from the world's contact loop
-// (contactModelKernel)
-inline void clumpDEM::hertzMindlin::force
-(
-    const contactCoeffs& c, double delta, double vn, const vector& n,
-    const vector& vt, vector& xi, double h, double& Fn, vector& Ft
-) const
-{
-    const double s = std::sqrt(delta), q = std::sqrt(s);
-    Fn = c.kn*delta*s + c.cn*q*vn;
-    if (Fn < 0) Fn = 0;
-    Ft = tangential(n, vt, xi, h, c.kt*s, c.ct*q, c.mu, Fn);
-}
 
 #endif

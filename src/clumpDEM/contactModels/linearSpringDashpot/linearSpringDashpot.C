@@ -36,7 +36,7 @@ double clumpDEM::linearSpringDashpot::stiffness
     double Estar, double Rstar, double mstar
 ) const
 {
-    const double V = settings_.referenceVelocity;
+    const double V = referenceVelocity_;
     const double sR = std::sqrt(Rstar);
     return 16.0/15.0*sR*Estar*std::pow(15*mstar*V*V/(16*sR*Estar), 0.2);
 }

@@ -47,6 +47,10 @@ class linearSpringDashpot final
 :
     public contactModelKernel<linearSpringDashpot>
 {
+    //- Impact speed V the spring is matched to Hertz at
+    //  (dem/referenceVelocity)
+    const double referenceVelocity_;
+
 public:
 
     //- Name in the table (settings::contactModel)
@@ -54,61 +58,59 @@ public:
 
     explicit linearSpringDashpot(const settings& s)
     :
-        contactModelKernel<linearSpringDashpot>(s)
+        contactModelKernel<linearSpringDashpot>(s),
+        referenceVelocity_(s.referenceVelocity)
     {}
 
-    //- Real restitution of the no-tension contact (formulas above)
+    //- Real restitution of the no-tension contact with damping ratio
+    //  zeta (the closed forms above)
     static double restitution(double zeta);
 
-    double dampingFor(double e) const override;
-    double restitutionFor(double zeta) const override
-    {
-        return restitution(zeta);
-    }
-
-    //- The Hertz-matched spring constant
+    //- The Hertz-matched spring constant kn at referenceVelocity_
     double stiffness(double Estar, double Rstar, double mstar) const;
 
+    //- zeta giving the real restitution e (bisection)
+    double dampingFor(double e) const override;
+
+    //- The damping is the damping ratio zeta itself
     double dampingRatio(double zeta) const override
     {
         return zeta;
     }
 
+    //- kn: the spring does not stiffen with the impact speed
+    double maxStiffness
+    (
+        const materialPair& mp, double Rstar, double mstarStiff, double
+    ) const override;
+
+    //- kn delta + cn vn (before the no-tension clip); the tangential
+    //  spring kt and damping ct
+    static double normalForce
+    (
+        const contactCoeffs& c, double delta, double vn,
+        double& kt, double& ct
+    )
+    {
+        kt = c.kt;
+        ct = c.ct;
+        return c.kn*delta + c.cn*vn;
+    }
+
+    //- kn (stiffness), kt = 4 kn G*/E*, cn = 2 zeta sqrt(m* kn),
+    //  ct = 2 zeta sqrt(m* kt), mu
     contactCoeffs coeffs
     (
         const materialPair& mp, double Rstar, double mstar
     ) const override;
 
-    void force
-    (
-        const contactCoeffs& c, double delta, double vn, const vector& n,
-        const vector& vt, vector& xi, double h, double& Fn, vector& Ft
-    ) const override;
-
+    //- (1/2) kn delta^2 + (1/2) kt |xi|^2
     double energy
     (
         const contactCoeffs& c, double delta, const vector& xi
     ) const override;
-
-    double maxStiffness
-    (
-        const materialPair& mp, double Rstar, double mstarStiff, double v
-    ) const override;
 };
 
 } // End namespace clumpDEM
-
-// Inline: called per contact from the world's contact loop
-// (contactModelKernel)
-inline void clumpDEM::linearSpringDashpot::force
-(
-    const contactCoeffs& c, double delta, double vn, const vector& n,
-    const vector& vt, vector& xi, double h, double& Fn, vector& Ft
-) const
-{
-    Fn = c.kn*delta + c.cn*vn;
-    if (Fn < 0) Fn = 0;
-    Ft = tangential(n, vt, xi, h, c.kt, c.ct, c.mu, Fn);
-}
 
 #endif
