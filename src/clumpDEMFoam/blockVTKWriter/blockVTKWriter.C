@@ -3,14 +3,84 @@
 \*---------------------------------------------------------------------------*/
 
 #include "blockVTKWriter.H"
+#include "float64AsciiFormatter.H"
+#include "foamVtkOutput.H"
+#include "foamVtkSeriesWriter.H"
+#include "clumpDEMFoamTools.H"
+#include "DynamicField.H"
+#include "OFstream.H"
 #include "OSspecific.H"
 #include "Pstream.H"
 #include "mathematicalConstants.H"
 
 #include <fstream>
-#include <iomanip>
 #include <limits>
-#include <sstream>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+//- One DataArray of a point or field data section
+template<class Type, direction nComp = 1, int nTuple = 0>
+void writeDataArray
+(
+    vtk::formatter& format,
+    const word& name,
+    const UList<Type>& values
+)
+{
+    format.beginDataArray<double, nComp, nTuple>(name);
+    vtk::writeList(format, values);
+    format.flush();
+    format.endDataArray();
+}
+
+
+//- A label DataArray (Int32 or Int64, as label)
+void writeLabelArray
+(
+    vtk::formatter& format,
+    const word& name,
+    const labelUList& values
+)
+{
+    format.beginDataArray<label>(name);
+    vtk::writeList(format, values);
+    format.flush();
+    format.endDataArray();
+}
+
+
+//- Verts or Polys: connectivity and offsets
+void writeCells
+(
+    vtk::formatter& format,
+    const vtk::fileTag tag,
+    const labelUList& connectivity,
+    const labelUList& offsets
+)
+{
+    format.tag(tag);
+    writeLabelArray
+    (
+        format,
+        vtk::dataArrayAttrNames[vtk::dataArrayAttr::CONNECTIVITY],
+        connectivity
+    );
+    writeLabelArray
+    (
+        format,
+        vtk::dataArrayAttrNames[vtk::dataArrayAttr::OFFSETS],
+        offsets
+    );
+    format.endTag(tag);
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -24,49 +94,29 @@ Foam::blockVTKWriter::blockVTKWriter
     dir_(dir),
     circleSegments_(circleSegments)
 {
-    if (!Pstream::master())
+    if (Pstream::master())
     {
-        return;
-    }
-
-    // Keep earlier entries of an existing series (restart).  The file is
-    // the one this class writes: one entry per line,
-    //     { "name" : "blocks_10.vtp", "time" : 0.1 },
-    std::ifstream is(dir_/"blocks.vtp.series");
-    std::string line;
-    while (std::getline(is, line))
-    {
-        const auto n0 = line.find("\"name\"");
-        const auto t0 = line.find("\"time\"");
-        if (n0 == std::string::npos || t0 == std::string::npos)
-        {
-            continue;
-        }
-        const auto q1 = line.find('"', line.find(':', n0) + 1);
-        const auto q2 = line.find('"', q1 + 1);
-        const double t = std::stod(line.substr(line.find(':', t0) + 1));
-        if (t < startTime)
-        {
-            series_.emplace_back(line.substr(q1 + 1, q2 - q1 - 1), t);
-        }
+        // Restart: the entries of times before the start
+        series_.reset(new vtk::seriesWriter);
+        series_->load(dir_/"blocks.vtp.series", false, startTime);
     }
 }
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::blockVTKWriter::~blockVTKWriter()
+{}
 
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 void Foam::blockVTKWriter::writeSeries() const
 {
-    std::ofstream os(dir_/"blocks.vtp.series");
-    os << std::setprecision(std::numeric_limits<double>::max_digits10);
-    os << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
-    for (size_t i = 0; i < series_.size(); ++i)
-    {
-        os  << "    { \"name\" : \"" << series_[i].first << "\", \"time\" : "
-            << series_[i].second << " }"
-            << (i + 1 < series_.size() ? "," : "") << '\n';
-    }
-    os << "  ]\n}\n";
+    // vtk::seriesWriter's JSON, with the times at full precision
+    OFstream os(dir_/"blocks.vtp.series");
+    os.precision(std::numeric_limits<double>::max_digits10);
+    series_->print(os);
 }
 
 
@@ -86,14 +136,14 @@ void Foam::blockVTKWriter::write
     }
     mkDir(dir_);
 
-    const label nSeg = (nDim == 2 ? circleSegments_ : 0);
+    const label nSegments = (nDim == 2 ? circleSegments_ : 0);
 
     // Points: every element centre, then (2D) its rim points
-    std::vector<clumpDEM::vector> pts;
-    std::vector<double> radius;
-    std::vector<int> blockId, elementId;
-    std::vector<clumpDEM::vector> vel;
-    std::vector<label> polyStart;
+    DynamicField<vector> points;
+    DynamicField<scalar> radius;
+    DynamicList<label> blockId, elementId;
+    DynamicField<vector> velocity;
+    DynamicList<label> centres;
 
     for (int b = 0; b < w.nBlocks(); ++b)
     {
@@ -101,103 +151,104 @@ void Foam::blockVTKWriter::write
         for (int e = 0; e < static_cast<int>(els.size()); ++e)
         {
             const clumpDEM::vector c = w.elementCentre(b, e);
-            const label start = pts.size();
-            for (label k = -1; k < nSeg; ++k)
+            centres.append(points.size());
+            for (label k = -1; k < nSegments; ++k)
             {
                 clumpDEM::vector p = c;
                 if (k >= 0)
                 {
-                    const double a = constant::mathematical::twoPi*k/nSeg;
+                    const double a =
+                        constant::mathematical::twoPi*k/nSegments;
                     p += els[e].radius*clumpDEM::vector(cos(a), sin(a), 0);
                 }
-                pts.push_back(p);
-                radius.push_back(els[e].radius);
-                blockId.push_back(b);
-                elementId.push_back(e);
-                vel.push_back(w.velocityAt(b, p));
+                points.append(toFoam(p));
+                radius.append(els[e].radius);
+                blockId.append(b);
+                elementId.append(e);
+                velocity.append(toFoam(w.velocityAt(b, p)));
             }
-            polyStart.push_back(start);
         }
     }
-    const label nEl = polyStart.size();
+    const label nElements = centres.size();
 
-    std::ostringstream name;
-    name << "blocks_" << timeIndex << ".vtp";
-
-    std::ofstream os(dir_/name.str());
-    os << std::setprecision(std::numeric_limits<double>::max_digits10);
-    os  << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"PolyData\" version=\"1.0\""
-        << " byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-        << "<PolyData>\n"
-        << "<FieldData>\n"
-        << "<DataArray type=\"Float64\" Name=\"TimeValue\""
-        << " NumberOfTuples=\"1\" format=\"ascii\">" << time
-        << "</DataArray>\n"
-        << "</FieldData>\n"
-        << "<Piece NumberOfPoints=\"" << pts.size() << "\" NumberOfVerts=\""
-        << nEl << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\""
-        << " NumberOfPolys=\"" << (nSeg > 0 ? nEl : 0) << "\">\n";
-
-    os  << "<PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
-    os  << "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
-    for (const double r : radius) os << r << '\n';
-    os  << "</DataArray>\n";
-    os  << "<DataArray type=\"Int32\" Name=\"blockId\" format=\"ascii\">\n";
-    for (const int i : blockId) os << i << '\n';
-    os  << "</DataArray>\n";
-    os  << "<DataArray type=\"Int32\" Name=\"elementId\" format=\"ascii\">\n";
-    for (const int i : elementId) os << i << '\n';
-    os  << "</DataArray>\n";
-    os  << "<DataArray type=\"Float64\" Name=\"velocity\""
-        << " NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (const clumpDEM::vector& u : vel)
+    // Verts: the centres; Polys (2D): the rims
+    labelList vertOffsets(nElements);
+    labelList polyConnectivity(nElements*nSegments);
+    labelList polyOffsets(nSegments > 0 ? nElements : 0);
+    forAll(centres, i)
     {
-        os << u.x() << ' ' << u.y() << ' ' << u.z() << '\n';
-    }
-    os  << "</DataArray>\n</PointData>\n";
-
-    os  << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\""
-        << " format=\"ascii\">\n";
-    for (const clumpDEM::vector& p : pts)
-    {
-        os << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-    }
-    os  << "</DataArray>\n</Points>\n";
-
-    // Vertices: the centres
-    os  << "<Verts>\n<DataArray type=\"Int64\" Name=\"connectivity\""
-        << " format=\"ascii\">\n";
-    for (const label s : polyStart) os << s << '\n';
-    os  << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\""
-        << " format=\"ascii\">\n";
-    for (label i = 1; i <= nEl; ++i) os << i << '\n';
-    os  << "</DataArray>\n</Verts>\n";
-
-    // Polygons: the rims (2D)
-    if (nSeg > 0)
-    {
-        os  << "<Polys>\n<DataArray type=\"Int64\" Name=\"connectivity\""
-            << " format=\"ascii\">\n";
-        for (const label s : polyStart)
+        vertOffsets[i] = i + 1;
+        for (label k = 0; k < nSegments; ++k)
         {
-            for (label k = 1; k <= nSeg; ++k) os << s + k << ' ';
-            os << '\n';
+            polyConnectivity[i*nSegments + k] = centres[i] + k + 1;
         }
-        os  << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\""
-            << " format=\"ascii\">\n";
-        for (label i = 1; i <= nEl; ++i) os << i*nSeg << '\n';
-        os  << "</DataArray>\n</Polys>\n";
+        if (nSegments > 0)
+        {
+            polyOffsets[i] = (i + 1)*nSegments;
+        }
     }
 
-    os  << "</Piece>\n</PolyData>\n</VTKFile>\n";
+    const word name("blocks_" + Foam::name(timeIndex) + ".vtp");
 
-    // Replace an entry of the same time (rewrite after a restart)
-    while (!series_.empty() && series_.back().second >= time)
     {
-        series_.pop_back();
+        std::ofstream os(dir_/name);
+        vtk::float64AsciiFormatter format(os);
+
+        format.xmlHeader().beginVTKFile<vtk::fileTag::POLY_DATA>();
+
+        format.beginFieldData();
+        writeDataArray<scalar, 1, 1>
+        (
+            format, "TimeValue", scalarList(1, time)
+        );
+        format.endFieldData();
+
+        format.tag
+        (
+            vtk::fileTag::PIECE,
+            vtk::fileAttr::NUMBER_OF_POINTS, points.size(),
+            vtk::fileAttr::NUMBER_OF_VERTS, nElements,
+            vtk::fileAttr::NUMBER_OF_LINES, 0,
+            vtk::fileAttr::NUMBER_OF_POLYS, polyOffsets.size()
+        );
+
+        format.openTag
+        (
+            vtk::fileTag::POINT_DATA,
+            "Scalars", "radius",
+            "Vectors", "velocity"
+        ).closeTag();
+        writeDataArray(format, "radius", radius);
+        writeLabelArray(format, "blockId", blockId);
+        writeLabelArray(format, "elementId", elementId);
+        writeDataArray<vector, 3>(format, "velocity", velocity);
+        format.endPointData();
+
+        format.tag(vtk::fileTag::POINTS);
+        writeDataArray<vector, 3>
+        (
+            format,
+            vtk::dataArrayAttrNames[vtk::dataArrayAttr::POINTS],
+            points
+        );
+        format.endTag(vtk::fileTag::POINTS);
+
+        writeCells(format, vtk::fileTag::VERTS, centres, vertOffsets);
+        if (nSegments > 0)
+        {
+            writeCells
+            (
+                format, vtk::fileTag::POLYS, polyConnectivity, polyOffsets
+            );
+        }
+
+        format.endPiece();
+        format.endTag(vtk::fileTag::POLY_DATA).endVTKFile();
     }
-    series_.emplace_back(name.str(), time);
+
+    // Replace the entries at or after this time (rewrite after a restart)
+    series_->removeNewer(time);
+    series_->append(time, name);
     writeSeries();
 }
 

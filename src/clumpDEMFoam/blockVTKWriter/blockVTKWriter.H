@@ -5,15 +5,17 @@ Class
     Foam::blockVTKWriter
 
 Description
-    Writes the elements of all blocks as VTK XML polydata (ASCII .vtp), one
-    file per written time, <dir>/blocks_<timeIndex>.vtp, and keeps the
-    ParaView file series <dir>/blocks.vtp.series (JSON) listing them with
-    their times, so ParaView plays them over time.
+    Writes the elements of all blocks of a clumpDEM::world as VTK XML
+    polydata, one file per written time, <dir>/blocks_<timeIndex>.vtp, and
+    keeps the ParaView file series <dir>/blocks.vtp.series listing them with
+    their times, so ParaView plays them over time.  The polydata are written
+    with OpenFOAM's vtk::formatter interface (float64AsciiFormatter: inline
+    ASCII, Float64 at full precision), the series with vtk::seriesWriter.
 
     Each element is a vertex at its centre.  In 2D, with circleSegments > 0,
     each disc is also a filled polygon of circleSegments points on its rim
-    (so the discs show without glyphs).  Point arrays (on centres and rim
-    points alike):
+    (so the discs show without glyphs).  Field data: TimeValue.  Point
+    arrays (on centres and rim points alike):
     \table
         Array     | Meaning
         radius    | element radius [m]
@@ -25,7 +27,8 @@ Description
     vertices.
 
     On a restart the series keeps the entries of earlier times (those before
-    the start time) read from the existing series file.
+    the start time) read from the existing series file; an entry at or after
+    a written time is replaced.
 
     Only the master writes (callers must call it on all processors alike).
 
@@ -34,6 +37,9 @@ Usage
     blockVTKWriter vtk(runTime.globalPath()/"VTK"/"blocks", startTime, 24);
     vtk.write(world, nDim, runTime.timeIndex(), runTime.value());
     \endverbatim
+
+    circleSegments is the blockProperties entry vtk/circleSegments (read by
+    blockSystem, default 24).
 
 SourceFiles
     blockVTKWriter.C
@@ -45,16 +51,18 @@ SourceFiles
 
 #include "fileName.H"
 #include "label.H"
+#include "autoPtr.H"
 #include "world.H"
-
-#include <string>
-#include <utility>
-#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+
+namespace vtk
+{
+    class seriesWriter;
+}
 
 /*---------------------------------------------------------------------------*\
                        Class blockVTKWriter Declaration
@@ -70,13 +78,14 @@ class blockVTKWriter
         //- Number of rim points of a 2D disc polygon (0: vertices only)
         label circleSegments_;
 
-        //- Series entries: file name, time
-        std::vector<std::pair<std::string, double>> series_;
+        //- The file series: file name and time of every written file
+        //  (master only)
+        autoPtr<vtk::seriesWriter> series_;
 
 
     // Private Member Functions
 
-        //- Rewrite the .series file
+        //- Rewrite <dir>/blocks.vtp.series
         void writeSeries() const;
 
 
@@ -92,6 +101,16 @@ public:
             double startTime,
             label circleSegments
         );
+
+        //- No copy construct
+        blockVTKWriter(const blockVTKWriter&) = delete;
+
+        //- No copy assignment
+        void operator=(const blockVTKWriter&) = delete;
+
+
+    //- Destructor
+    ~blockVTKWriter();
 
 
     // Member Functions

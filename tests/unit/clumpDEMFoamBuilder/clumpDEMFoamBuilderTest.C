@@ -5,18 +5,24 @@ Description
     blockBuilder on dictionaries given as text (no mesh): settings, named and
     custom shapes, orientations (2D angle, 3D axis-angle and quaternion),
     extra wall planes with a material, the random generator (no overlap,
-    inside the walls, reproducible by seed), and the FatalIOErrors of bad
-    input (each must name the entry or block concerned).
+    inside the walls, reproducible by seed), the FatalIOErrors of bad
+    input (each must name the entry or block concerned), and the VTK output
+    of the blocks (blockVTKWriter: arrays, full precision, file series and
+    its restart).
 
 \*---------------------------------------------------------------------------*/
 
 #include <gtest/gtest.h>
 
 #include "blockBuilder.H"
+#include "blockVTKWriter.H"
+#include "OSspecific.H"
 #include "IStringStream.H"
 #include "error.H"
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -508,6 +514,76 @@ TEST(clumpDEMFoamBuilder, badInputErrors)
         .find("boxMin"), std::string::npos);
     EXPECT_NE(errorOf("").find("no blocks"), std::string::npos);
     EXPECT_EQ(errorOf(one), "");
+}
+
+
+std::string fileText(const fileName& f)
+{
+    std::ifstream is(f);
+    std::ostringstream os;
+    os << is.rdbuf();
+    return os.str();
+}
+
+
+TEST(clumpDEMFoamBuilder, vtkWriterWritesTheElementsAndTheSeries)
+{
+    const built b = build2D
+    (
+        "blocks ({ shape plate4; material concrete; position (0.3 0.5 0);"
+        " velocity (0.1 0 0); omega (0 0 2); }"
+        " { shape custom; material steel; position (0.7 0.5 0); });"
+    );
+    const label nSegments = 24;
+    const label nElements = b.w->nElements();
+    const fileName dir("clumpDEMFoamBuilderTest.VTK");
+    rmDir(dir);
+
+    {
+        blockVTKWriter vtk(dir, 0, nSegments);
+        vtk.write(*b.w, 2, 0, 0);
+        vtk.write(*b.w, 2, 7, 0.125);
+    }
+    ASSERT_TRUE(isFile(dir/"blocks_0.vtp"));
+    const std::string vtp = fileText(dir/"blocks_7.vtp");
+    for
+    (
+        const std::string& item :
+        {
+            "type='PolyData'", "Name='TimeValue'", "Name='radius'",
+            "Name='blockId'", "Name='elementId'", "Name='velocity'",
+            "Vectors='velocity'", "<Verts>", "<Polys>"
+        }
+    )
+    {
+        EXPECT_NE(vtp.find(item), std::string::npos) << item;
+    }
+    EXPECT_NE
+    (
+        vtp.find
+        (
+            "NumberOfPoints='" + std::to_string(nElements*(1 + nSegments))
+          + "' NumberOfVerts='" + std::to_string(nElements) + "'"
+        ),
+        std::string::npos
+    ) << vtp.substr(0, 600);
+    // Float64 at full precision (not rounded to float)
+    EXPECT_NE(vtp.find("0.0050000000000000001"), std::string::npos);
+
+    const std::string series = fileText(dir/"blocks.vtp.series");
+    EXPECT_NE(series.find("\"blocks_0.vtp\", \"time\" : 0 }"), std::string::npos) << series;
+    EXPECT_NE(series.find("\"blocks_7.vtp\", \"time\" : 0.125 }"), std::string::npos) << series;
+
+    // A restart at 0.125 keeps the earlier entries and replaces the rest
+    {
+        blockVTKWriter vtk(dir, 0.125, nSegments);
+        vtk.write(*b.w, 2, 9, 0.125);
+    }
+    const std::string restarted = fileText(dir/"blocks.vtp.series");
+    EXPECT_NE(restarted.find("blocks_0.vtp"), std::string::npos) << restarted;
+    EXPECT_EQ(restarted.find("blocks_7.vtp"), std::string::npos) << restarted;
+    EXPECT_NE(restarted.find("blocks_9.vtp"), std::string::npos) << restarted;
+    rmDir(dir);
 }
 
 
