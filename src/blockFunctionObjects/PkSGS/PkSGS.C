@@ -26,6 +26,22 @@ Foam::functionObjects::PkSGS::solidRuleNames
 });
 
 
+const Foam::Enum<Foam::functionObjects::PkSGS::bandSpacing>
+Foam::functionObjects::PkSGS::bandSpacingNames
+({
+    { bandSpacing::linear, "linear" },
+    { bandSpacing::logarithmic, "logarithmic" },
+});
+
+
+const Foam::Enum<Foam::functionObjects::PkSGS::cellWeighting>
+Foam::functionObjects::PkSGS::cellWeightingNames
+({
+    { cellWeighting::volume, "volume" },
+    { cellWeighting::cells, "cells" },
+});
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::tmp<Foam::scalarField>
@@ -33,7 +49,7 @@ Foam::functionObjects::PkSGS::cellWeights() const
 {
     tmp<scalarField> tw
     (
-        volumeWeighting_
+        weighting_ == cellWeighting::volume
       ? tmp<scalarField>(new scalarField(mesh_.V()))
       : tmp<scalarField>(new scalarField(mesh_.nCells(), 1.0))
     );
@@ -95,7 +111,7 @@ bool Foam::functionObjects::PkSGS::setBands
     }
     if (autoMin_)
     {
-        if (logarithmic_)
+        if (bands_ == bandSpacing::logarithmic)
         {
             lo = hi*Foam::pow(10.0, -decades_);
         }
@@ -110,12 +126,21 @@ bool Foam::functionObjects::PkSGS::setBands
         {
             // Degenerate automatic range (uniform P): widen it
             hi = (hi > 0 ? 2*hi : 1);
-            lo = logarithmic_ ? hi*Foam::pow(10.0, -decades_) : 0;
+            lo =
+                bands_ == bandSpacing::logarithmic
+              ? hi*Foam::pow(10.0, -decades_)
+              : 0;
         }
         // else: bandDistribution reports the bad bounds
     }
 
-    bandsPtr_.reset(new bandDistribution(nBands_, lo, hi, logarithmic_));
+    bandsPtr_.reset
+    (
+        new bandDistribution
+        (
+            nBands_, lo, hi, bands_ == bandSpacing::logarithmic
+        )
+    );
     return true;
 }
 
@@ -137,7 +162,7 @@ void Foam::functionObjects::PkSGS::writeFileHeader(Ostream& os)
     (
         os,
         "weighting",
-        word(volumeWeighting_ ? "volume" : "cells")
+        cellWeightingNames[weighting_]
     );
     writeHeaderValue
     (
@@ -245,14 +270,14 @@ Foam::functionObjects::PkSGS::PkSGS
     fields_(name, mesh_),
     resultName_("PkSGS"),
     nBands_(20),
-    logarithmic_(true),
+    bands_(bandSpacing::logarithmic),
     autoMin_(true),
     autoMax_(true),
     min_(0),
     max_(0),
     decades_(6),
     headroom_(10),
-    volumeWeighting_(false),
+    weighting_(cellWeighting::cells),
     solid_(solidRule::weight),
     solidThreshold_(0.5),
     bandsPtr_(),
@@ -280,9 +305,9 @@ bool Foam::functionObjects::PkSGS::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    logarithmic_ = dictionaryTools::readChoice
+    bands_ = bandSpacingNames.getOrDefault
     (
-        dict, "bands", "logarithmic", "linear", "logarithmic"
+        "bands", dict, bandSpacing::logarithmic
     );
     autoMin_ = dictionaryTools::readNumberOrAutomatic(dict, "min", min_);
     autoMax_ = dictionaryTools::readNumberOrAutomatic(dict, "max", max_);
@@ -306,16 +331,16 @@ bool Foam::functionObjects::PkSGS::read(const dictionary& dict)
             << "Entries min, max: need min < max, got " << min_ << ", "
             << max_ << exit(FatalIOError);
     }
-    if (logarithmic_ && !autoMin_ && !(min_ > 0))
+    if (bands_ == bandSpacing::logarithmic && !autoMin_ && !(min_ > 0))
     {
         FatalIOErrorInFunction(dict)
             << "Entry min: logarithmic bands need min > 0, got " << min_
             << exit(FatalIOError);
     }
 
-    volumeWeighting_ = dictionaryTools::readChoice
+    weighting_ = cellWeightingNames.getOrDefault
     (
-        dict, "weighting", "volume", "cells", "cells"
+        "weighting", dict, cellWeighting::cells
     );
 
     solid_ = solidRuleNames.getOrDefault("solid", dict, solidRule::weight);

@@ -140,6 +140,18 @@ public:
     //- Names of the solid rules
     static const Enum<solidRule> solidRuleNames;
 
+    //- Spacing of the bands
+    enum class bandSpacing { linear, logarithmic };
+
+    //- Names of the band spacings
+    static const Enum<bandSpacing> bandSpacingNames;
+
+    //- What a cell counts with in the distribution
+    enum class cellWeighting { volume, cells };
+
+    //- Names of the cell weightings
+    static const Enum<cellWeighting> cellWeightingNames;
+
 
 private:
 
@@ -154,8 +166,8 @@ private:
         //- Number of bands
         label nBands_;
 
-        //- Logarithmic bands?
-        bool logarithmic_;
+        //- Spacing of the bands (entry bands)
+        bandSpacing bands_;
 
         //- Given bounds (automatic: not set)
         bool autoMin_, autoMax_;
@@ -167,8 +179,8 @@ private:
         //- Automatic max / largest P
         scalar headroom_;
 
-        //- Volume weighting?
-        bool volumeWeighting_;
+        //- Cell weighting (entry weighting)
+        cellWeighting weighting_;
 
         //- Solid rule and threshold
         solidRule solid_;

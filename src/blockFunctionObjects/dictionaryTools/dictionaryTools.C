@@ -38,24 +38,4 @@ bool Foam::dictionaryTools::readNumberOrAutomatic
 }
 
 
-bool Foam::dictionaryTools::readChoice
-(
-    const dictionary& dict,
-    const word& key,
-    const word& first,
-    const word& second,
-    const word& deflt
-)
-{
-    const word w(dict.getOrDefault<word>(key, deflt));
-    if (w != first && w != second)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry " << key << ": " << first << " or " << second
-            << ", got " << w << exit(FatalIOError);
-    }
-    return w == first;
-}
-
-
 // ************************************************************************* //

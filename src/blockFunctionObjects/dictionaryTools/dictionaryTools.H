@@ -9,25 +9,19 @@ Description
     share; bad input is a FatalIOError naming the dictionary and the entry.
 
     - readNumberOrAutomatic: an entry that is a number or the word
-      "automatic" (missing = automatic);
-    - readChoice: a word entry that must be one of two words.
+      "automatic" (missing = automatic).
+    (Choices among words are OpenFOAM Enums in the classes that read them.)
 
 Usage
     \verbatim
     scalar maxValue = 0;
     const bool automatic =
         dictionaryTools::readNumberOrAutomatic(dict, "max", maxValue, true);
-    const bool logarithmic =
-        dictionaryTools::readChoice
-        (
-            dict, "bands", "logarithmic", "linear", "logarithmic"
-        );
     \endverbatim
 
     \table
         Function              | Entry read                  | Returns
         readNumberOrAutomatic | a number or automatic       | true if automatic or missing
-        readChoice            | one of two words (default)  | true for the first word
     \endtable
     Anything else is a FatalIOError naming the dictionary and the entry.
 
@@ -57,17 +51,6 @@ bool readNumberOrAutomatic
     const word& key,
     scalar& value,
     const bool positive = false
-);
-
-//- Read key (default deflt) and return true for first, false for second;
-//  any other word is an error
-bool readChoice
-(
-    const dictionary& dict,
-    const word& key,
-    const word& first,
-    const word& second,
-    const word& deflt
 );
 
 } // End namespace dictionaryTools
