@@ -9,6 +9,14 @@ Description
     with points of its own and the 3^nDim - 1 neighbouring cells.  Used to
     build the world's neighbour list; the arrays are reused (no heap
     allocation once warm).
+
+Usage
+    cellList cells;
+    cells.build(positions, 2*maxRadius + skin, nDim);
+    int i, j, k;
+    cells.ijk(cells.cellOf(p), i, j, k);     // then the 3^nDim cells around
+    for (int s = cells.start(c); s < cells.start(c + 1); ++s)
+        q = cells.items()[s];                // the points of cell c
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMCellList_H

@@ -22,6 +22,11 @@ Description
     Contact-geometry parameters per contact:
         R* = R1 R2/(R1 + R2) (wall: R1),  m* = M1 M2/(M1 + M2) of the two
         BLOCK masses (wall: M1).
+
+Usage
+    int m = world.addMaterial({"concrete", 2300, 3e10, 0.2, 0.5, 0.5});
+    // name, density, youngsModulus, poissonRatio, friction, restitution
+    const materialPair& p = world.pairOf(m, m);   // Estar, Gstar, ...
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMMaterial_H

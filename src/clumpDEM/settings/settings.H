@@ -46,6 +46,13 @@ Description
     without a margin a landed block can glide on that film with its
     friction not acting.  It must be below the smallest element radius
     (world::check()).  Initial-overlap checks use the bare radii.
+
+Usage
+    clumpDEM::settings s;            // the defaults of the table
+    s.nDim = 2;  s.depth = 0.01;  s.contactModel = "hertzMindlin";
+    s.validate();                    // throws inputError naming the entry
+    clumpDEM::world w(s);
+    (blockBuilder::readSettings fills it from blockProperties' dem entry)
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMSettings_H

@@ -8,6 +8,12 @@ Description
 
     2D (settings::nDim == 2): vectors keep z constant (the mid-plane),
     rotations are about z only.
+
+Usage
+    clumpDEM::element e{clumpDEM::vector(0.01, 0, 0), 0.005};
+    clumpDEM::wall floor{"floor", clumpDEM::vector::Zero(),
+                         clumpDEM::vector(0, 1, 0)};
+    throw clumpDEM::inputError("shape plate4: radius must be > 0");
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMTypes_H

@@ -16,6 +16,10 @@ Description
 
     moments: [0] = V, [1..3] = int x, y, z, [4..9] = int xx, yy, zz, xy, xz, yz
     (2D: per unit depth, z terms zero).
+
+Usage
+    const unionIntegrator::moments m = unionIntegrator::discs(elements);
+    // m[0] volume (area), m[1..3] first moments, m[4..9] second moments
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMUnionIntegrator_H

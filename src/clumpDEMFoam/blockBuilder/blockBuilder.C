@@ -50,13 +50,13 @@ Foam::blockBuilder::blockBuilder
     const dictionary& dict,
     label nDim,
     scalar depth,
-    scalar zMid
+    scalar midPlaneZ
 )
 :
     dict_(dict),
     nDim_(nDim),
     depth_(depth),
-    zMid_(zMid),
+    midPlaneZ_(midPlaneZ),
     overlapTolerance_
     (
         dict.subDict("dem").getOrDefault<scalar>
@@ -499,7 +499,7 @@ void Foam::blockBuilder::addBlocks
         }
         if (nDim_ == 2)
         {
-            it.x.z() = zMid_;
+            it.x.z() = midPlaneZ_;
             it.v.z() = 0;
             it.omega.x() = 0;
             it.omega.y() = 0;
@@ -627,8 +627,8 @@ void Foam::blockBuilder::generate
 
     if (nDim_ == 2)
     {
-        boxMin.z() = zMid_;
-        boxMax.z() = zMid_;
+        boxMin.z() = midPlaneZ_;
+        boxMax.z() = midPlaneZ_;
     }
     if (number < 1 || maxAttempts < 1)
     {

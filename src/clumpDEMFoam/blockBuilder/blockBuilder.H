@@ -178,7 +178,7 @@ class blockBuilder
         const scalar depth_;
 
         //- 2D: z of the mid-plane
-        const scalar zMid_;
+        const scalar midPlaneZ_;
 
         //- Allowed initial overlap / smaller radius (dem/overlapTolerance)
         scalar overlapTolerance_;
@@ -256,7 +256,7 @@ public:
             const dictionary& dict,
             label nDim,
             scalar depth,
-            scalar zMid
+            scalar midPlaneZ
         );
 
 

@@ -7,6 +7,13 @@ Description
     turns its clumpDEM::inputError into a FatalIOError on a dictionary (so
     the message names the file and the entry).
 
+Usage
+    \verbatim
+    const clumpDEM::vector x = toDEM(dict.get<vector>("position"));
+    const label m = callDEM(dict, "material " + name,
+                            [&]{ return w.addMaterial(mat); });
+    \endverbatim
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMFoamTools_H

@@ -21,6 +21,10 @@ Description
     the slab of thickness depth (as linearSpringDashpot; no 2D Hertz law of
     this form exists).  Stable step: stiffness Sn at the maximum overlap of
     an impact at max(referenceVelocity, current speeds).
+
+Usage
+    blockProperties: dem { contactModel hertzMindlin; ... }
+    (settings::contactModel = "hertzMindlin"; the world selects it by name)
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMHertzMindlin_H

@@ -33,6 +33,11 @@ Description
     restitution are those of a sphere contact with that mass; the law has no
     other 2D form).  Only the maximum overlap at V equals Hertz's; the peak
     force is 4/5 of Hertz's and the contact time 1.069 times longer.
+
+Usage
+    blockProperties: dem { contactModel linearSpringDashpot;
+    referenceVelocity 1; ... } (settings::contactModel; the world selects
+    it by name)
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMLinearSpringDashpot_H
