@@ -20,7 +20,7 @@ Usage
     clumpDEM::shape s("myBlock", {{vector(0,0,0), 0.1}, {vector(0.1,0,0), 0.1}}, 2, 1.0);
     clumpDEM::shape p = clumpDEM::shape::named("plate", 0.05, 0.07, 4, "plate4", 2, 1.0);
 
-    Named kinds (the blockProperties shape types plate, square, ...): the
+    Named kinds (the blockProperties shape types other than elements): the
     table shape::kinds(), defined in shapeKinds.C only; each entry gives
     the element centres of its kind from the centre spacing (spacing <= 0
     means 2 radius, i.e. touching elements) and, for a counted kind, the

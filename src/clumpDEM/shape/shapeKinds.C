@@ -2,8 +2,8 @@
   blockSettling: clumpDEM core
 -------------------------------------------------------------------------------
 Description
-    The table of named shape kinds: the one place where the blockProperties
-    shape types plate, square, triangle, cross are defined.  The builder
+    The table of named shape kinds: the one place where the named
+    blockProperties shape types are defined, each with its description.  The builder
     (blockProperties shapes/<name>/type), its error messages and the
     documentation's list come from it (shape::kinds()).  All elements of a
     named shape have the same radius; the centres lie in the x-y plane of

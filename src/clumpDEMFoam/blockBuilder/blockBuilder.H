@@ -134,10 +134,10 @@ Usage
 
     Shape entries: type is elements (its own list of (x y z radius)) or a
     named kind of the core's table clumpDEM::shape::kinds()
-    (src/clumpDEM/shape/shapeKinds.C: plate, square, triangle, cross; the
-    error message of an unknown type lists them), with radius, optional
-    spacing (centre distance, default 2 radius: touching) and, for plate,
-    nElements.
+    (src/clumpDEM/shape/shapeKinds.C, one entry per kind with its
+    description; the error message of an unknown type lists them), with
+    radius, optional spacing (centre distance, default 2 radius: touching)
+    and, for the counted kinds (plate), nElements.
 
 SourceFiles
     blockBuilder.C
