@@ -1,3 +1,10 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    cellList::build: the counting sort of the points into cells.
+\*---------------------------------------------------------------------------*/
+
 #include "cellList.H"
 #include <algorithm>
 #include <cmath>

@@ -1,3 +1,11 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    material: validation of the entries and the combination rules of a
+    material pair (material.H).
+\*---------------------------------------------------------------------------*/
+
 #include "material.H"
 #include <cmath>
 

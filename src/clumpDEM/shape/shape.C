@@ -1,3 +1,11 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    shape: the union properties of its elements, shape::named and the
+    lookup of the table of named kinds (shapeKinds.C).
+\*---------------------------------------------------------------------------*/
+
 #include "shape.H"
 #include "unionIntegrator.H"
 #include <cmath>

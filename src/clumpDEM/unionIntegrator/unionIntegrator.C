@@ -1,3 +1,11 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    unionIntegrator: moments of the union of discs and of spheres
+    (method in unionIntegrator.H).
+\*---------------------------------------------------------------------------*/
+
 #include "unionIntegrator.H"
 #include <algorithm>
 #include <cmath>

@@ -1,3 +1,12 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    world: set-up (materials, shapes, walls, blocks), checks, the stable
+    step, advance() with its sub-steps (kick, drift), staged release,
+    sleeping, energies.
+\*---------------------------------------------------------------------------*/
+
 #include "world.H"
 #include <Eigen/Eigenvalues>
 #include <cmath>

@@ -1,3 +1,11 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    world::write and world::read: the full state as text, hexfloat, with
+    the contact histories.
+\*---------------------------------------------------------------------------*/
+
 #include "world.H"
 #include <algorithm>
 #include <cstdlib>

@@ -458,8 +458,8 @@ void Foam::blockBuilder::addBlocks
     }
     const List<dictionary> blocks(dict_.get<List<dictionary>>("blocks"));
 
-    // Read and check all entries first
-    struct item
+    // Read and check all entries first, then place the blocks
+    struct blockEntry
     {
         label shapeI, materialI;
         clumpDEM::vector x, v, omega;
@@ -467,60 +467,60 @@ void Foam::blockBuilder::addBlocks
         bool fixed;
         scalar releaseTime;
     };
-    std::vector<item> items;
+    std::vector<blockEntry> entries;
     forAll(blocks, bi)
     {
         const dictionary& d = blocks[bi];
-        item it;
-        it.shapeI = lookupIndex(d, "shape", shapeIndex_);
-        it.materialI = lookupIndex(d, "material", materialIndex_);
-        it.x = toDEM(d.get<vector>("position"));
-        it.v = toDEM(d.getOrDefault<vector>("velocity", Zero));
-        it.omega = toDEM(d.getOrDefault<vector>("omega", Zero));
-        it.q = readOrientation(d);
-        it.fixed = d.getOrDefault<bool>("fixed", false);
-        it.releaseTime = d.getOrDefault<scalar>("releaseTime", 0);
-        if (!(it.releaseTime >= 0))
+        blockEntry entry;
+        entry.shapeI = lookupIndex(d, "shape", shapeIndex_);
+        entry.materialI = lookupIndex(d, "material", materialIndex_);
+        entry.x = toDEM(d.get<vector>("position"));
+        entry.v = toDEM(d.getOrDefault<vector>("velocity", Zero));
+        entry.omega = toDEM(d.getOrDefault<vector>("omega", Zero));
+        entry.q = readOrientation(d);
+        entry.fixed = d.getOrDefault<bool>("fixed", false);
+        entry.releaseTime = d.getOrDefault<scalar>("releaseTime", 0);
+        if (!(entry.releaseTime >= 0))
         {
             FatalIOErrorInFunction(d)
-                << "blocks[" << bi << "]: releaseTime " << it.releaseTime
+                << "blocks[" << bi << "]: releaseTime " << entry.releaseTime
                 << " must be >= 0" << exit(FatalIOError);
         }
         if
         (
-            it.releaseTime > 0
-         && (it.fixed || it.v.norm() > 0 || it.omega.norm() > 0)
+            entry.releaseTime > 0
+         && (entry.fixed || entry.v.norm() > 0 || entry.omega.norm() > 0)
         )
         {
             FatalIOErrorInFunction(d)
-                << "blocks[" << bi << "]: releaseTime " << it.releaseTime
+                << "blocks[" << bi << "]: releaseTime " << entry.releaseTime
                 << " holds the block at rest until then: it cannot be fixed"
                 << " or have a velocity or omega" << exit(FatalIOError);
         }
         if (nDim_ == 2)
         {
-            it.x.z() = midPlaneZ_;
-            it.v.z() = 0;
-            it.omega.x() = 0;
-            it.omega.y() = 0;
+            entry.x.z() = midPlaneZ_;
+            entry.v.z() = 0;
+            entry.omega.x() = 0;
+            entry.omega.y() = 0;
         }
-        items.push_back(it);
+        entries.push_back(entry);
     }
 
     forAll(blocks, bi)
     {
-        const item& it = items[bi];
+        const blockEntry& entry = entries[bi];
         const std::string name = "blocks[" + std::to_string(bi) + "]";
         const std::string err =
             placementError
             (
-                w, shapeList_[it.shapeI], it.x, it.q, mesh, overlapTolerance_
+                w, shapeList_[entry.shapeI], entry.x, entry.q, mesh, overlapTolerance_
             );
         if (!err.empty())
         {
             FatalIOErrorInFunction(dict_)
                 << name.c_str() << " (shape " << blocks[bi].get<word>("shape")
-                << ", position " << str(it.x).c_str() << "): " << err.c_str()
+                << ", position " << str(entry.x).c_str() << "): " << err.c_str()
                 << exit(FatalIOError);
         }
         const int b = callDEM
@@ -530,14 +530,14 @@ void Foam::blockBuilder::addBlocks
             {
                 return w.addBlock
                 (
-                    it.shapeI, it.materialI, it.x, it.q, it.v, it.omega
+                    entry.shapeI, entry.materialI, entry.x, entry.q, entry.v, entry.omega
                 );
             }
         );
-        w.blockAt(b).fixed = it.fixed;
-        if (it.releaseTime > 0)
+        w.blockAt(b).fixed = entry.fixed;
+        if (entry.releaseTime > 0)
         {
-            callDEM(blocks[bi], name, [&]{ w.holdUntil(b, it.releaseTime); });
+            callDEM(blocks[bi], name, [&]{ w.holdUntil(b, entry.releaseTime); });
         }
         blockNames_.push_back(name);
     }

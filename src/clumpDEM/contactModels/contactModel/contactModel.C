@@ -1,3 +1,11 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    contactModel: the run-time selection table (New, names) and the
+    numerical no-tension restitution and its inversion shared by the laws.
+\*---------------------------------------------------------------------------*/
+
 #include "contactModel.H"
 #include <cmath>
 

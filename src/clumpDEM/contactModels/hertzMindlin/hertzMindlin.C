@@ -1,3 +1,11 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    hertzMindlin: registration, restitution(gamma), coefficients, energy
+    and the stiffness for the stable step (formulas in hertzMindlin.H).
+\*---------------------------------------------------------------------------*/
+
 #include "hertzMindlin.H"
 #include <cmath>
 #include <map>

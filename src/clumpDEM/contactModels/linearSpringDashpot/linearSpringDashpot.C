@@ -1,3 +1,11 @@
+/*---------------------------------------------------------------------------*\
+  blockSettling: clumpDEM core
+-------------------------------------------------------------------------------
+Description
+    linearSpringDashpot: registration, restitution(zeta), the Hertz-matched
+    spring, coefficients and energy (formulas in linearSpringDashpot.H).
+\*---------------------------------------------------------------------------*/
+
 #include "linearSpringDashpot.H"
 #include <cmath>
 
