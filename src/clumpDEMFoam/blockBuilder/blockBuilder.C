@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "blockBuilder.H"
+#include "polyMesh.H"
 #include "clumpDEMFoamTools.H"
 #include "Random.H"
 #include "unitConversion.H"

@@ -148,8 +148,8 @@ SourceFiles
 #define blockBuilder_H
 
 #include "dictionary.H"
-#include "polyMesh.H"
 #include "HashTable.H"
+#include "vector.H"
 #include "world.H"
 
 #include <string>
@@ -159,6 +159,9 @@ SourceFiles
 
 namespace Foam
 {
+
+// Forward Declarations
+class polyMesh;
 
 /*---------------------------------------------------------------------------*\
                         Class blockBuilder Declaration

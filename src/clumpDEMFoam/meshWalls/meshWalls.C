@@ -3,6 +3,8 @@
 \*---------------------------------------------------------------------------*/
 
 #include "meshWalls.H"
+#include "polyMesh.H"
+#include "dictionary.H"
 #include "wallPolyPatch.H"
 #include "wordRes.H"
 #include "SubField.H"

@@ -48,8 +48,6 @@ SourceFiles
 #ifndef meshWalls_H
 #define meshWalls_H
 
-#include "polyMesh.H"
-#include "dictionary.H"
 #include "world.H"
 
 #include <vector>
@@ -58,6 +56,10 @@ SourceFiles
 
 namespace Foam
 {
+
+// Forward Declarations
+class polyMesh;
+class dictionary;
 
 /*---------------------------------------------------------------------------*\
                          Class meshWalls Declaration
