@@ -4,6 +4,7 @@
 
 #include "blockCoverage.H"
 #include "clumpDEMFoamTools.H"
+#include "couplingFieldIO.H"
 #include "zeroGradientFvPatchFields.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
@@ -92,28 +93,14 @@ Foam::blockCoverage::blockCoverage
     minCellSize_(blocks.nBlocks(), GREAT),
     alpha_
     (
-        IOobject
-        (
-            "alpha.solid",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::AUTO_WRITE
-        ),
+        couplingFieldIO(mesh, "alpha.solid", IOobject::AUTO_WRITE),
         mesh,
         dimensionedScalar(dimless, Zero),
         zeroGradientFvPatchScalarField::typeName
     ),
     rhoSolid_
     (
-        IOobject
-        (
-            "rhoSolid",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
+        couplingFieldIO(mesh, "rhoSolid"),
         mesh,
         dimensionedScalar(dimDensity, Zero),
         zeroGradientFvPatchScalarField::typeName

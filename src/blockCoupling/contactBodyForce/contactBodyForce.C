@@ -5,6 +5,7 @@
 #include "contactBodyForce.H"
 #include "clumpDEMFoamTools.H"
 #include "fvc.H"
+#include "couplingFieldIO.H"
 #include "zeroGradientFvPatchFields.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -25,56 +26,28 @@ Foam::contactBodyForce::contactBodyForce
     enabled_(enabled),
     rhoSolidA_
     (
-        IOobject
-        (
-            "rhoSolidA",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
+        couplingFieldIO(mesh, "rhoSolidA"),
         mesh,
         dimensionedVector(dimForce/dimVolume, Zero),
         zeroGradientFvPatchVectorField::typeName
     ),
     rhoSolidAx_
     (
-        IOobject
-        (
-            "rhoSolidAx",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
+        couplingFieldIO(mesh, "rhoSolidAx"),
         mesh,
         dimensionedScalar(dimForce/dimArea, Zero),
         zeroGradientFvPatchScalarField::typeName
     ),
     fRotation_
     (
-        IOobject
-        (
-            "fContactRotation",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
+        couplingFieldIO(mesh, "fContactRotation"),
         mesh,
         dimensionedVector(dimForce/dimVolume, Zero),
         zeroGradientFvPatchVectorField::typeName
     ),
     force_
     (
-        IOobject
-        (
-            "fContactf",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
+        couplingFieldIO(mesh, "fContactf"),
         mesh,
         dimensionedScalar(dimForce/dimVolume, Zero)
     ),

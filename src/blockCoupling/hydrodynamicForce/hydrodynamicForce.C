@@ -4,6 +4,7 @@
 
 #include "hydrodynamicForce.H"
 #include "clumpDEMFoamTools.H"
+#include "rigidMoments.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -36,12 +37,8 @@ void Foam::hydrodynamicForce::meanIncrement
     const label nB = blocks_.nBlocks();
     const scalarField& V = mesh_.V();
 
-    // Per block: mass, first moment, momentum change, angular, inertia
-    scalarField M(nB, 0);
-    vectorField S(nB, Zero);
-    vectorField P(nB, Zero);
-    vectorField L(nB, Zero);
-    tensorField I(nB, Zero);
+    // Per block over its cells (mass rho_b phi V): the moments of U - u_b
+    rigidMoments m(nB);
 
     for (label b = 0; b < nB; ++b)
     {
@@ -56,21 +53,10 @@ void Foam::hydrodynamicForce::meanIncrement
             const label c = cells[i];
             const scalar wc = rhob*frac[i]*V[c];
             const vector r = motion_.inPlane(cents[i] - xb);
-            const vector du = U[c] - motion_.velocityAt(b, cents[i]);
-
-            M[b] += wc;
-            S[b] += wc*r;
-            P[b] += wc*du;
-            L[b] += wc*(r ^ du);
-            I[b] += wc*(magSqr(r)*tensor::I - sqr(r));
+            m.add(b, wc, r, U[c] - motion_.velocityAt(b, cents[i]));
         }
     }
-
-    reduce(M, sumOp<scalarField>());
-    reduce(S, sumOp<vectorField>());
-    reduce(P, sumOp<vectorField>());
-    reduce(L, sumOp<vectorField>());
-    reduce(I, sumOp<tensorField>());
+    m.reduce();
 
     dv.setSize(nB);
     dw.setSize(nB);
@@ -80,14 +66,15 @@ void Foam::hydrodynamicForce::meanIncrement
         dv[b] = Zero;
         dw[b] = Zero;
 
-        if (M[b] > VSMALL)
+        const scalar M = m.mass[b];
+        if (M > VSMALL)
         {
             // About the discrete centre of mass
-            const vector s = S[b]/M[b];
-            const vector Ld = L[b] - (s ^ P[b]);
-            const tensor Id = I[b] - M[b]*(magSqr(s)*tensor::I - sqr(s));
+            const vector s = m.first[b]/M;
+            const vector Ld = m.angular[b] - (s ^ m.momentum[b]);
+            const tensor Id = m.inertia[b] - M*(magSqr(s)*tensor::I - sqr(s));
 
-            dv[b] = P[b]/M[b];
+            dv[b] = m.momentum[b]/M;
             dw[b] = motion_.solveInertia(Id, Ld);
             motion_.planar(dv[b], dw[b]);
         }

@@ -4,6 +4,7 @@
 
 #include "rigidBodyProjection.H"
 #include "clumpDEMFoamTools.H"
+#include "rigidMoments.H"
 #include "fvCFD.H"
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
@@ -42,13 +43,9 @@ void Foam::rigidBodyProjection::carryLiquid
     const scalarField& rhoc = rho.primitiveField();
     const scalarField& rhoS = coverage_.rhoSolid().primitiveField();
 
-    // Per block, over the liquid of its cells (mass E_c): mass, first
-    // moment, inertia, momentum deficit Q, angular-momentum deficit K
-    scalarField Me(nB, 0);
-    vectorField S(nB, Zero);
-    tensorField J(nB, Zero);
-    vectorField Q(nB, Zero);
-    vectorField K(nB, Zero);
+    // Per block, over the liquid of its cells (mass E_c): Me, S, J and the
+    // momentum and angular-momentum deficits Q, K
+    rigidMoments m(nB);
 
     for (label b = 0; b < nB; ++b)
     {
@@ -62,37 +59,28 @@ void Foam::rigidBodyProjection::carryLiquid
                 max(rhoc[c] - rhoS[c], scalar(0))*V[c]
                *frac[i]/max(coveredSum[c], VSMALL);
             const vector r = motion_.inPlane(liquidCentroid[c] - xb);
-            const vector du = U[c] - motion_.velocityAt(b, liquidCentroid[c]);
-
-            Me[b] += E;
-            S[b] += E*r;
-            J[b] += E*(magSqr(r)*tensor::I - sqr(r));
-            Q[b] += E*du;
-            K[b] += E*(r ^ du);
+            m.add(b, E, r, U[c] - motion_.velocityAt(b, liquidCentroid[c]));
         }
     }
-
-    reduce(Me, sumOp<scalarField>());
-    reduce(S, sumOp<vectorField>());
-    reduce(J, sumOp<tensorField>());
-    reduce(Q, sumOp<vectorField>());
-    reduce(K, sumOp<vectorField>());
+    m.reduce();
 
     for (label b = 0; b < nB; ++b)
     {
         const clumpDEM::world::block& B = w.blockAt(b);
-        if (B.fixed || B.asleep || B.mass <= 0 || Me[b] <= VSMALL)
+        if (B.fixed || B.asleep || B.mass <= 0 || m.mass[b] <= VSMALL)
         {
             continue;
         }
 
         // (m + Me) dv + dw ^ S = Q,  S ^ dv + (I + J) dw = K
-        const scalar mt = B.mass + Me[b];
+        const vector& S = m.first[b];
+        const vector& Q = m.momentum[b];
+        const scalar mt = B.mass + m.mass[b];
         const tensor A =
-            motion_.inertia(b) + J[b]
-          - (magSqr(S[b])*tensor::I - sqr(S[b]))/mt;
-        vector dw = motion_.solveInertia(A, K[b] - (S[b] ^ Q[b])/mt);
-        vector dv = (Q[b] - (dw ^ S[b]))/mt;
+            motion_.inertia(b) + m.inertia[b]
+          - (magSqr(S)*tensor::I - sqr(S))/mt;
+        vector dw = motion_.solveInertia(A, m.angular[b] - (S ^ Q)/mt);
+        vector dv = (Q - (dw ^ S))/mt;
         motion_.planar(dv, dw);
 
         w.addVelocity(b, toDEM(dv), toDEM(dw));

@@ -59,6 +59,17 @@ Foam::scalar Foam::solidFraction::sample
     scalar wIn = 0;
     vector moment(Zero);
 
+    // One sample point p of weight w
+    const auto add = [&](const point& p, const scalar w)
+    {
+        wTotal += w;
+        if (inside(p, centres, radii, ids))
+        {
+            wIn += w;
+            moment += w*p;
+        }
+    };
+
     const label facei = twoD_ ? emptyFace(celli) : -1;
 
     if (facei >= 0)
@@ -79,27 +90,11 @@ Foam::scalar Foam::solidFraction::sample
                 for (label j = 0; j < nSub_ - i; ++j)
                 {
                     // Upward sub-triangle
-                    {
-                        const point p =
-                            a + ((i + 1.0/3.0)/n)*e1 + ((j + 1.0/3.0)/n)*e2;
-                        wTotal += w;
-                        if (inside(p, centres, radii, ids))
-                        {
-                            wIn += w;
-                            moment += w*p;
-                        }
-                    }
+                    add(a + ((i + 1.0/3.0)/n)*e1 + ((j + 1.0/3.0)/n)*e2, w);
                     // Downward sub-triangle
                     if (i + j < nSub_ - 1)
                     {
-                        const point p =
-                            a + ((i + 2.0/3.0)/n)*e1 + ((j + 2.0/3.0)/n)*e2;
-                        wTotal += w;
-                        if (inside(p, centres, radii, ids))
-                        {
-                            wIn += w;
-                            moment += w*p;
-                        }
+                        add(a + ((i + 2.0/3.0)/n)*e1 + ((j + 2.0/3.0)/n)*e2, w);
                     }
                 }
             }
@@ -167,18 +162,13 @@ Foam::scalar Foam::solidFraction::sample
                         for (label k = 0; k < nSub_; ++k)
                         {
                             const scalar w = (k + 0.5)/n;
-                            const point p =
+                            add
+                            (
                                 a + u*(b - a) + u*v*(p2 - b)
-                              + u*v*w*(p3 - p2);
-                            const scalar wt = V*wq[q];
+                              + u*v*w*(p3 - p2),
+                                V*wq[q]
+                            );
                             ++q;
-
-                            wTotal += wt;
-                            if (inside(p, centres, radii, ids))
-                            {
-                                wIn += wt;
-                                moment += wt*p;
-                            }
                         }
                     }
                 }
