@@ -305,9 +305,9 @@ bool Foam::functionObjects::PkSGS::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    bands_ = bandSpacingNames.getOrDefault
+    bands_ = dictionaryTools::readEnum
     (
-        "bands", dict, bandSpacing::logarithmic
+        bandSpacingNames, dict, "bands", bandSpacing::logarithmic
     );
     autoMin_ = dictionaryTools::readNumberOrAutomatic(dict, "min", min_);
     autoMax_ = dictionaryTools::readNumberOrAutomatic(dict, "max", max_);
@@ -338,12 +338,15 @@ bool Foam::functionObjects::PkSGS::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    weighting_ = cellWeightingNames.getOrDefault
+    weighting_ = dictionaryTools::readEnum
     (
-        "weighting", dict, cellWeighting::cells
+        cellWeightingNames, dict, "weighting", cellWeighting::cells
     );
 
-    solid_ = solidRuleNames.getOrDefault("solid", dict, solidRule::weight);
+    solid_ = dictionaryTools::readEnum
+    (
+        solidRuleNames, dict, "solid", solidRule::weight
+    );
     solidThreshold_ = dict.getOrDefault<scalar>("solidThreshold", 0.5);
 
     // New settings: new bands

@@ -9,19 +9,25 @@ Description
     share; bad input is a FatalIOError naming the dictionary and the entry.
 
     - readNumberOrAutomatic: an entry that is a number or the word
-      "automatic" (missing = automatic).
-    (Choices among words are OpenFOAM Enums in the classes that read them.)
+      "automatic" (missing = automatic);
+    - readEnum: a word entry, one of the names of an OpenFOAM Enum.
 
 Usage
     \verbatim
     scalar maxValue = 0;
     const bool automatic =
         dictionaryTools::readNumberOrAutomatic(dict, "max", maxValue, true);
+    const bandSpacing bands =
+        dictionaryTools::readEnum
+        (
+            bandSpacingNames, dict, "bands", bandSpacing::logarithmic
+        );
     \endverbatim
 
     \table
         Function              | Entry read                  | Returns
         readNumberOrAutomatic | a number or automatic       | true if automatic or missing
+        readEnum              | a name of the Enum (default) | its enumeration value
     \endtable
     Anything else is a FatalIOError naming the dictionary and the entry.
 
@@ -34,6 +40,7 @@ SourceFiles
 #define dictionaryTools_H
 
 #include "dictionary.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -52,6 +59,27 @@ bool readNumberOrAutomatic
     scalar& value,
     const bool positive = false
 );
+
+//- Read key (default deflt) as one of the names; any other word is an
+//  error naming the dictionary, the entry and the names
+template<class EnumType>
+EnumType readEnum
+(
+    const Enum<EnumType>& names,
+    const dictionary& dict,
+    const word& key,
+    const EnumType deflt
+)
+{
+    const word w(dict.getOrDefault<word>(key, names[deflt]));
+    if (!names.found(w))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry " << key << ": one of " << names.toc() << ", got " << w
+            << exit(FatalIOError);
+    }
+    return names[w];
+}
 
 } // End namespace dictionaryTools
 } // End namespace Foam
