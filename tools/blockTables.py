@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Read the project's tables by column name (Python standard library;
 numpy is used when present, for Table.array and Table.col).
 

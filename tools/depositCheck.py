@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """End state of a block deposition run: are all blocks at rest, inside the
 tank and not inside one another? And the mound's numbers.
 

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Key numbers of a single-block settling run (leaf motion and spectrum).
 
 Usage:

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Figures of a blockSettling run (the paper's Fig. 3-7) from the tables that
 libblockFunctionObjects and OpenFOAM's sets sampling write.
 

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Snapshot sequence of a 2D blockSettling run: the blocks' elements drawn
 over a cell field (the paper's Fig. 6: blocks with P_kSGS).
 

@@ -1,3 +1,6 @@
+// Copyright (C) 2026 the blockSettling authors. GPL-3.0-or-later: part of
+// blockSettling, free software under the GNU GPL version 3 or later (LICENSE).
+
 Info<< "Reading field p_rgh\n" << endl;
 volScalarField p_rgh
 (

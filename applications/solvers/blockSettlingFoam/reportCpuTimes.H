@@ -1,3 +1,6 @@
+// Copyright (C) 2026 the blockSettling authors. GPL-3.0-or-later: part of
+// blockSettling, free software under the GNU GPL version 3 or later (LICENSE).
+
 // The step's CPU times by part, and the totals
 cpuFlowSum += cpuFlow;
 cpuCouplingSum += cpuCoupling;

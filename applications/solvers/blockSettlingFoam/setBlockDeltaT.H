@@ -1,3 +1,6 @@
+// Copyright (C) 2026 the blockSettling authors. GPL-3.0-or-later: part of
+// blockSettling, free software under the GNU GPL version 3 or later (LICENSE).
+
 // Adjustable time step: flow Courant number (maxCo, like setDeltaT.H) and
 // the blocks' motion (maxBlockCourant of constant/couplingProperties)
 if (adjustTimeStep)

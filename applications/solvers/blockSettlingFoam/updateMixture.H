@@ -1,3 +1,6 @@
+// Copyright (C) 2026 the blockSettling authors. GPL-3.0-or-later: part of
+// blockSettling, free software under the GNU GPL version 3 or later (LICENSE).
+
 // Steps 4 and 5: the mixture at the blocks' new positions
 //
 // 4. solid fraction alpha.solid and rhoSolid, mixture density eq. (5);

@@ -1,6 +1,11 @@
 /*---------------------------------------------------------------------------*\
   blockSettling: clumpDEM core
 -------------------------------------------------------------------------------
+License
+    Copyright (C) 2026 the blockSettling authors. This file is part of
+    blockSettling, free software under the GNU General Public License,
+    version 3 or (at your option) any later version; see LICENSE.
+-------------------------------------------------------------------------------
 Description
     shape: the union properties of its elements, shape::named and the
     lookup of the table of named kinds (shapeKinds.C).

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Shared post-processing of the blockSettling benchmarks (tests/benchmarks).
 
 stepTimes(log, warm=3)

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Collects the benchmark tables into tests/benchmarks/RESULTS.md.
 
 Usage (from tests/benchmarks, after ./Allrun has run the benchmarks):

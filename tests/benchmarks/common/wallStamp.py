@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Copy standard input to a log file with a wall-clock stamp line
 "#wall <seconds>" before every "Time = " line and "#wall <seconds> end" at
 the end (common/benchFunctions, benchRun).

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """The coupling overhead table (overhead.md, .csv, .png) from the runs in work.
 
 Run by couplingOverhead/Allrun (bsPython, from its folder)."""

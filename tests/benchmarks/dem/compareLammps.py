@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """clumpDEM against LAMMPS on the same pile: the rates of both runs.
 
 Run by dem/Allrun (bsPython, from its folder)."""

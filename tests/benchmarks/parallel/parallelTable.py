@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """The parallel speed-up table (parallel.md, .csv, .png) from the runs.
 
 Run by parallel/Allrun (bsPython, from its folder)."""

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Compare the key numbers of a run with their allowed ranges.
 
 Usage:

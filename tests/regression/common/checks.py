@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Shared by the Python of the regression checks (tests/regression/<group>/
 <name>/*.py): the project's table reader, the settling-disk scales, the
 series a blockSettlingFoam log prints, and the pass/fail report.

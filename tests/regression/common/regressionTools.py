@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Helpers of the functionObjects checks (tests/regression/functionObjects):
 minimal readers for the ASCII OpenFOAM
 files it uses (fields with a nonuniform or uniform internalField;

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Write the linear Couette profile between the wall velocities into 0/U
 (cell centres of the single-block mesh: x fastest, then y, then z).
 

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """The disk's spin against gamma_dot/2 (in the case folder): writes
 spin.dat (t, omega_z, omega_z/(-gamma_dot/2)) and spinRate (the mean ratio
 over the last third of the run), prints it.

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Snapshots of the blocks from VTK/blocks (first and last written time, or
 the times given): discs coloured by block, written to pile.png.
 

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """The off-centre disk's offset from the centreline over its fall (in the
 tutorial's folder, the run in case/): writes lateral.dat (t, t/t_ref,
 x - x_c, (x - x_c)/offset), prints the offset left at the end of the fall.

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """The serial and the parallel run's block 0 compared (in the tutorial's
 folder): prints the largest differences of position (in cell sizes) and
 velocity (of the largest speed) and of the final fall velocity; exit 1 when

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Fall velocity of a settling disk and its terminal value.
 
 Usage: terminalVelocity.py CASE d rhoRatio g [ref] [t0 t1]

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Checks of the dry-DEM regression (tests/regression/dem/pile/Allrun).
 
 Each check reads the block table postProcessing/blocks/<t0>/blockState.dat

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Check PkSGS and strainRateStatistics against an independent computation.
 
 The mesh is the case's uniform 24 x 16 x 1 grid (cyclic in x, no-slip walls

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Check tools/plotBlockSettling.py: its Welch spectrum finds the frequency
 and the power of a known sinusoid, and it makes readable PNGs of the
 LES figures (spectrum, pksgs, nearbed) from the case's tables.

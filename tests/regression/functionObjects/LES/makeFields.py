@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Initial velocity (a sheared, vortical, noisy flow) and, for the
 post-processing pass, a solid fraction field (a disc, with partly covered
 cells at its edge), on the 24 x 16 mesh of the case."""

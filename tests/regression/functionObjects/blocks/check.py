@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Check blockKinematics and depositProfile on a dry DEM run (clumpDEMFoam).
 
 - Scales in the blockKinematics header against their formulas: L = 2 (1.5 a

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Check blockKinematics in 3D (clumpDEMFoam on a 3D box): a plate of 4
 spheres in free flight, tilted 30 deg about x and spinning about x (a
 principal axis, so omega is constant):

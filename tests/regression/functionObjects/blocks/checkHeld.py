@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Check a staged release on the dry DEM run of check.py's case (clumpDEMFoam),
 with the flying plate (block 6) given releaseTime 0.02 instead of a velocity.
 

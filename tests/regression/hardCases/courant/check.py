@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """hardCases/courant: step control, fall velocity and continuity of the
 settling disk at Courant number 0.9 (run from the case folder)."""
 import sys

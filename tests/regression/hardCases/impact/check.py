@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """hardCases/impact: the heavy disk's approach to the wall and its end state
 (run from the case folder)."""
 import sys

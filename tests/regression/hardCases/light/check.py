@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """hardCases/light: the light disk's initial acceleration, rise and drift
 (run from the case folder)."""
 import sys

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """hardCases/nearlyNeutral: initial acceleration, fall velocity and drift
 of the disk of density ratio 1.01 (run from the case folder)."""
 import sys

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """hardCases/pile: the pile of 20 squares at rest: spurious currents,
 creeping, energy, the corner block (run from the case folder)."""
 import math

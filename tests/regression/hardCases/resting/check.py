@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """hardCases/resting: spurious currents around the disk resting on the bed
 and its height (run from the case folder)."""
 import sys

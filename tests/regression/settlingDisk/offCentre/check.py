@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """settlingDisk/offCentre: the off-centre disk's migration to the
 centreline (run from the case folder)."""
 import sys

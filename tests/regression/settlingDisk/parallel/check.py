@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """settlingDisk/parallel: the serial and the parallel run's disk at the end
 (argument: the work folder with serial/ and parallel/)."""
 import sys

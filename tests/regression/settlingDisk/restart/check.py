@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """settlingDisk/restart (run from the restarted case; ../continuous the
 continuous run):
 

@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """settlingDisk/terminalVelocity (argument: the work folder with case/ and
 halfStep/, each with the terminalVelocity file of terminalVelocity.py):
 terminal velocity against the stored value and the reference, continuity

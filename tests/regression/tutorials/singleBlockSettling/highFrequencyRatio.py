@@ -1,3 +1,5 @@
+# Copyright (C) 2026 the blockSettling authors
+# SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """The LES against no SGS model: the ratio of their high-frequency shares
 of the strain-rate spectrum (the "highFrequencyShare" of
 tools/leafMotion.py's key-value files).
