@@ -30,6 +30,11 @@ next one (the continuation replaces what it overlaps).
     blockState(case)            the per-block table of blockSystem,
                                 postProcessing/blocks/*/blockState.dat joined
     blockStateFiles(case)       [(start, path)] of those files
+    blockKinematics(case)       the dimensionless table of the function
+                                object blockKinematics (any name), joined;
+                                its header: nDim and the scales L, U, T, W
+    elements(t)                 {block: [[ox, oy, oz, r], ...]} of the
+                                '# element' lines of such a table
     segments(folder, filename)  [(start, path)] in start-time order
     join(tables)                the rows of tables joined (see above)
     parts(path)                 [(edges, Table)] of a table whose header
@@ -291,3 +296,29 @@ def blockStateFiles(case):
     """[(start, path)] of the block tables of a case, by start time."""
     return segments(os.path.join(case, 'postProcessing', 'blocks'),
                     'blockState.dat')
+
+
+def blockKinematics(case):
+    """The table of the function object blockKinematics of a case (or a
+    blockKinematics.dat file), joined over the start times: Time block and
+    the dimensionless columns tStar xStar ... FcStar; header: nDim and the
+    scales L, U, T, W; comments: the '# element' lines of the blocks it
+    writes. The dimensional state is blockState(case)'s."""
+    if os.path.isfile(case):
+        return read(case)
+    return table(case, 'blockKinematics.dat')
+
+
+def elements(t):
+    """{block: [[ox, oy, oz, r], ...]} (numpy arrays (n, 4) with numpy) of
+    the lines 'element <block> <element> ox oy oz r' of a table's comments
+    (blockKinematics: every written block's elements in its body frame)."""
+    out = {}
+    for line in t.comments:
+        words = line.split()
+        if len(words) == 7 and words[0] == 'element' and '<' not in line:
+            out.setdefault(int(words[1]), []).append(
+                [float(x) for x in words[3:7]])
+    if _np is not None:
+        out = {b: _np.array(e) for b, e in out.items()}
+    return out

@@ -7,9 +7,11 @@ tank and not inside one another? And the mound's numbers.
 Usage:
     depositCheck.py <case> [--rest-speed V] [--overlap F]
 
-Reads the last rows of postProcessing/blockKinematics/*/blockKinematics.dat
-(every block's centre, angle or quaternion and velocity; the header lists
-the elements in each block's frame), the mesh bounds from
+Reads the last rows of blockSystem's table,
+postProcessing/blocks/*/blockState.dat (every block's centre, angle or
+quaternion, velocity and angular velocity), the elements in each block's
+frame and the scale L from the header of the blockKinematics table
+(postProcessing/blockKinematics/*/blockKinematics.dat), the mesh bounds from
 constant/polyMesh/points, and postProcessing/mound/*/depositProfile.dat
 when present. Prints "key value" lines:
 
@@ -38,6 +40,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blockTables                                      # noqa: E402
 import plotBlockSettling as pbs                         # noqa: E402
 from snapshots import all_blocks                         # noqa: E402
 
@@ -69,11 +72,11 @@ def main(argv=None):
     case = args.case
 
     names, rows, elements = all_blocks(case)
-    header = pbs.joined_table(case, 'blockKinematics.dat')[0]
+    header = blockTables.blockKinematics(case).header
     L = float(header.get('L', 1.0))
     vRest = args.rest_speed or rest_speed(case, 0.005)
 
-    time = rows[:, names.index('Time')]
+    time = rows[:, names.index('time')]
     tEnd = time[-1]
     last = rows[time == tEnd]
 
@@ -82,7 +85,8 @@ def main(argv=None):
     for row in last:
         b = int(row[names.index('block')])
         v = np.array([row[names.index(k)] for k in ('vx', 'vy', 'vz')])
-        w = np.array([row[names.index(k)] for k in ('wx', 'wy', 'wz')])
+        w = np.array([row[names.index(k)]
+                      for k in ('omega_x', 'omega_y', 'omega_z')])
         if np.linalg.norm(v) > vRest or np.linalg.norm(w)*L > vRest:
             moving += 1
         el = elements[b]

@@ -6,7 +6,10 @@
 Usage:
     leafMotion.py <case> [--block B] [--out FILE]
 
-Reads <case>/postProcessing/blockKinematics/*/blockKinematics.dat and, when
+Reads blockSystem's table <case>/postProcessing/blocks/*/blockState.dat (the
+block's angle, position, velocity and contact force every step), the scales
+L, U, T from the header of the blockKinematics table
+(<case>/postProcessing/blockKinematics/*/blockKinematics.dat) and, when
 present, <case>/postProcessing/strainRate/*/strainRateStatistics.dat, and
 prints (and writes to FILE, default <case>/leafMotion.dat) one "key value"
 line each:
@@ -88,27 +91,31 @@ def main(argv=None):
     p.add_argument('--out', default=None)
     args = p.parse_args(argv)
 
-    table = joined(args.case, 'blockKinematics', 'blockKinematics.dat')
-    if table is None:
-        raise SystemExit('leafMotion: no blockKinematics table in ' + args.case)
-    header, names, data = table
-    col = {n: i for i, n in enumerate(names)}
-    for need in ('Time', 'block', 'angle', 'vx', 'vy', 'y', 'Fcx', 'Fcy'):
-        if need not in col:
-            raise SystemExit('leafMotion: column %s missing (2D run needed)'
-                             % need)
-    rows = data[data[:, col['block']] == args.block]
+    try:
+        state = blockTables.blockState(args.case)
+        header = blockTables.blockKinematics(args.case).header
+    except blockTables.MissingData as e:
+        raise SystemExit('leafMotion: %s' % e)
+    if not state.has('angle'):
+        raise SystemExit('leafMotion: column angle missing (2D run needed)')
     L, U, T = (float(header[k]) for k in ('L', 'U', 'T'))
+    block = state.where(block=args.block)
+    col = {n: i for i, n in enumerate(block.names)}
+    # the rows of the steps: the initial state at the start time is left out
+    rows = block.array()
+    rows = rows[rows[:, col['time']] > rows[0, col['time']]] if len(rows) \
+        else rows
 
-    contact = np.hypot(rows[:, col['Fcx']], rows[:, col['Fcy']]) > 0
+    contact = np.hypot(rows[:, col['Fcontact_x']],
+                       rows[:, col['Fcontact_y']]) > 0
     end = int(np.argmax(contact)) if contact.any() else len(rows)
     free = rows[:end]
     if len(free) < 2:
         raise SystemExit('leafMotion: no free fall in the record')
 
-    t = free[:, col['Time']]
+    t = free[:, col['time']]
     nTilt, iTilt = reversals(free[:, col['angle']], 2.0)
-    nLat, _ = reversals(free[:, col["vx"]], 0.005*U)
+    nLat, _ = reversals(free[:, col['vx']], 0.005*U)
     if len(iTilt) >= 2:
         period = 2*np.mean(np.diff(t[iTilt]))/T
     else:

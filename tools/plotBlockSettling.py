@@ -10,7 +10,10 @@ Usage:
 
 Reads, in <case>/postProcessing/<name>/<startTime>/ (every start time of a
 restarted run is joined; later start times replace the rows they overlap):
-    blockKinematics.dat         trajectory, tilt; the scales L, U, T
+    blocks/<start>/blockState.dat   trajectory, tilt (blockSystem's table:
+                                position, angle or quaternion, every step)
+    blockKinematics.dat         the blocks' elements (its '# element' header
+                                lines) for the outlines; the scales L, U, T
     strainRateStatistics.dat    spectrum
     PkSGSDistribution.dat       pksgs
     <name>/<time>/*_U.xy        nearbed (etc/caseDicts/nearBedVelocity)
@@ -153,18 +156,18 @@ def time_dir(base, want):
 
 # ---------------------------------------------------------- block geometry
 def block_rows(case, block):
-    header, lines, names, rows = joined_table(case, 'blockKinematics.dat')
-    b = column(names, rows, 'block')
-    sel = rows[b == block]
-    if not len(sel):
+    """(names, rows, elements (n, 4)) of one block: its rows of
+    blockSystem's table (blockState.dat: time, x y z, angle or qw qx qy qz,
+    ...) and its elements from the blockKinematics header."""
+    try:
+        state = blockTables.blockState(case).where(block=block)
+        elements = blockTables.elements(blockTables.blockKinematics(case))
+    except blockTables.MissingData as e:
+        raise MissingData(str(e))
+    if not len(state):
         raise MissingData('%s: no rows of block %d' % (case, block))
-    elements = []
-    for line in lines:
-        parts = line.split()
-        if (len(parts) == 7 and parts[0] == 'element' and '<' not in line
-                and int(parts[1]) == block):
-            elements.append([float(x) for x in parts[3:7]])
-    return header, names, sel, np.array(elements).reshape(-1, 4)
+    el = elements.get(block, [])
+    return state.names, state.array(), np.array(el).reshape(-1, 4)
 
 
 def rotate(names, row, offsets):
@@ -210,8 +213,8 @@ def fig_trajectory(cases, args, out):
     fig, ax = plt.subplots(figsize=(6, 8))
     for i, case in enumerate(cases):
         L, U, T, dl = scales(case, args)
-        _, names, rows, el = block_rows(case, args.block)
-        t = column(names, rows, 'Time')
+        names, rows, el = block_rows(case, args.block)
+        t = column(names, rows, 'time')
         x = np.stack([column(names, rows, k) for k in 'xyz'], axis=1)
         colour = COLOURS[i % len(COLOURS)]
         ax.plot(x[:, 0] / L, x[:, 1] / L, '-', lw=0.8, color=colour,
@@ -243,8 +246,8 @@ def fig_tilt(cases, args, out):
     fig, ax = plt.subplots(figsize=(7, 3.5))
     for i, case in enumerate(cases):
         L, U, T, dl = scales(case, args)
-        _, names, rows, _ = block_rows(case, args.block)
-        ax.plot(column(names, rows, 'Time') / T, tilt(names, rows),
+        names, rows, _ = block_rows(case, args.block)
+        ax.plot(column(names, rows, 'time') / T, tilt(names, rows),
                 color=COLOURS[i % 4],
                 label=label_of(case, i, args))
     ax.set_xlabel(units(dl, 't / T  (T = L/U)', 't [s]'))

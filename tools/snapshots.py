@@ -12,9 +12,10 @@ Usage:
         (etc/caseDicts/nearBedVelocity samples) is largest
 
 Needs ASCII fields and the cell centres C of any one time (postProcess
--func writeCellCentres -latestTime). The blocks come from the blockKinematics
-table (its header lists every block's elements in its own frame): at each
-snapshot time the row nearest in time is drawn. Colours: log10 of the field
+-func writeCellCentres -latestTime). The blocks are drawn from blockSystem's
+table (postProcessing/blocks/*/blockState.dat: centre, angle or quaternion)
+with the elements the blockKinematics header lists in each block's own
+frame: at each snapshot time the row nearest in time is drawn. Colours: log10 of the field
 (--linear: the field itself), clipped to 4 decades below its maximum over
 the snapshots. Writes DIR/snapshots.png (one panel per time) and
 DIR/snapshot_<time>.png.
@@ -64,15 +65,17 @@ def written_times(case):
 
 
 def all_blocks(case):
-    """(names, rows, {block: element array (n, 4)}) of blockKinematics."""
-    header, lines, names, rows = pbs.joined_table(case, 'blockKinematics.dat')
-    elements = {}
-    for line in lines:
-        parts = line.split()
-        if (len(parts) == 7 and parts[0] == 'element' and '<' not in line):
-            elements.setdefault(int(parts[1]), []).append(
-                [float(x) for x in parts[3:7]])
-    return names, rows, {b: np.array(e) for b, e in elements.items()}
+    """(names, rows, {block: element array (n, 4)}): the rows of
+    blockSystem's table (blockState.dat) of the blocks whose elements the
+    blockKinematics header lists, and those elements."""
+    try:
+        elements = blockTables.elements(blockTables.blockKinematics(case))
+        state = blockTables.blockState(case)
+    except blockTables.MissingData as e:
+        raise pbs.MissingData(str(e))
+    rows = state.array()
+    rows = rows[np.isin(rows[:, state.index('block')], list(elements))]
+    return state.names, rows, elements
 
 
 def circles_at(names, rows, elements, t):
@@ -83,7 +86,7 @@ def circles_at(names, rows, elements, t):
         sel = rows[bcol == b]
         if not len(sel):
             continue
-        row = sel[np.argmin(np.abs(sel[:, names.index('Time')] - t))]
+        row = sel[np.argmin(np.abs(sel[:, names.index('time')] - t))]
         centre = np.array([row[names.index(k)] for k in 'xyz'])
         world = centre + pbs.rotate(names, row, el[:, :3])
         out.extend((p[0], p[1], r) for p, r in zip(world, el[:, 3]))

@@ -9,9 +9,6 @@ License
 
 #include "blockKinematics.H"
 #include "addToRunTimeSelectionTable.H"
-#include "unitConversion.H"
-
-#include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -22,22 +19,6 @@ namespace functionObjects
     defineTypeNameAndDebug(blockKinematics, 0);
     addToRunTimeSelectionTable(functionObject, blockKinematics, dictionary);
 }
-}
-
-
-// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
-
-Foam::scalar Foam::functionObjects::blockKinematics::unwrap
-(
-    const scalar angle,
-    const scalar previous
-)
-{
-    if (std::isnan(previous))
-    {
-        return angle;
-    }
-    return angle + 360*std::round((previous - angle)/360);
 }
 
 
@@ -53,23 +34,25 @@ void Foam::functionObjects::blockKinematics::writeFileHeader
     const label nDim = bs.nDim();
     const clumpDEM::world& w = bs.world();
 
-    writeHeader(os, "Block kinematics and forces (blockSystem)");
+    writeHeader(os, "Block kinematics, dimensionless (blockSystem)");
     writeHeader
     (
         os,
-        "x centre of mass [m]; angle about z [deg] (unwrapped) or q body->world;"
-        " v [m/s]; w = omega [1/s]; Fh = fExt (hydrodynamic) [N];"
-        " Fc = fContact (mean of the last DEM advance) [N]"
+        "Star: t* = t/T, x* = x/L, v* = v/U, w* = omega T, F* = F/W;"
+        " x centre of mass, Fh = fExt (hydrodynamic), Fc = fContact (mean of"
+        " the last DEM advance)"
     );
     writeHeader
     (
         os,
-        "Star: t* = t/T, x* = x/L, v* = v/U, w* = w T, F* = F/W"
+        "dimensional state (x, angle or q, v, omega, forces, torques):"
+        " postProcessing/blocks/<startTime>/blockState.dat"
     );
     writeHeaderValue(os, "nDim", nDim);
     scales_.writeHeader(*this, os);
 
-    // The shapes, so that block outlines can be drawn from the table
+    // The shapes, so that block outlines can be drawn with the poses of
+    // blockState.dat
     writeHeader
     (
         os,
@@ -90,24 +73,11 @@ void Foam::functionObjects::blockKinematics::writeFileHeader
     }
 
     writeCommented(os, "Time");
-    wordList cols({"block", "x", "y", "z"});
-    if (nDim == 2)
-    {
-        cols.append("angle");
-    }
-    else
-    {
-        cols.append(wordList({"qw", "qx", "qy", "qz"}));
-    }
-    cols.append
-    (
-        wordList
-        ({
-            "vx", "vy", "vz", "wx", "wy", "wz",
-            "Fhx", "Fhy", "Fhz", "Fcx", "Fcy", "Fcz",
-            "tStar", "xStar", "yStar", "zStar", "vxStar", "vyStar", "vzStar"
-        })
-    );
+    wordList cols
+    ({
+        "block", "tStar", "xStar", "yStar", "zStar",
+        "vxStar", "vyStar", "vzStar"
+    });
     if (nDim == 2)
     {
         cols.append("wzStar");
@@ -145,7 +115,6 @@ Foam::functionObjects::blockKinematics::blockKinematics
     dict_(dict),
     scales_(),
     selected_(),
-    lastAngle_(),
     scalesSet_(false)
 {
     read(dict);
@@ -192,10 +161,6 @@ bool Foam::functionObjects::blockKinematics::write()
         }
         scalesSet_ = true;
     }
-    if (lastAngle_.size() != w.nBlocks())
-    {
-        lastAngle_.setSize(w.nBlocks(), std::nan(""));
-    }
 
     const labelList list
     (
@@ -233,28 +198,6 @@ bool Foam::functionObjects::blockKinematics::write()
 
         writeCurrentTime(os);
         os  << tab << setw(charWidth()) << b;
-        col3(blk.x, 1);
-        if (nDim == 2)
-        {
-            const clumpDEM::quaternion& q = blk.q;
-            const scalar a =
-                std::remainder
-                (
-                    radToDeg(2*std::atan2(scalar(q.z()), scalar(q.w()))),
-                    360.0
-                );
-            lastAngle_[b] = unwrap(a, lastAngle_[b]);
-            col(lastAngle_[b]);
-        }
-        else
-        {
-            col(blk.q.w()); col(blk.q.x()); col(blk.q.y()); col(blk.q.z());
-        }
-        col3(blk.v, 1);
-        col3(blk.omega, 1);
-        col3(blk.fExt, 1);
-        col3(blk.fContact, 1);
-
         col(t/T);
         col3(blk.x, 1/L);
         col3(blk.v, 1/U);

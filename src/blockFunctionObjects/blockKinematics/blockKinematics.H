@@ -13,37 +13,37 @@ Group
     grpBlockFunctionObjects
 
 Description
-    Time series of the motion of each block of the DEM (the "blockSystem"
-    object in the mesh database): the paper's Fig. 3 (trajectory sequence
-    of a falling block, leaf motion, tilt angle).
+    The motion of each block of the DEM (the "blockSystem" object in the
+    mesh database) in the paper's dimensionless units: the analysis of its
+    Fig. 3 (trajectory sequence of a falling block, leaf motion).
 
-    One row per block per call of write() (default: every time step) in
+    The dimensional state of every block (centre, angle about z or
+    quaternion, v, omega, hydrodynamic and contact force and torque) is
+    blockSystem's table, postProcessing/blocks/<startTime>/blockState.dat
+    (see Foam::blockSystem); this table holds only its dimensionless forms,
+    one row per block per call of write() (default: every time step) in
     postProcessing/<name>/<startTime>/blockKinematics.dat, columns
 
-      2D: Time block x y z angle vx vy vz wx wy wz Fhx Fhy Fhz Fcx Fcy Fcz
-          tStar xStar yStar zStar vxStar vyStar vzStar wzStar
+      2D: Time block tStar xStar yStar zStar vxStar vyStar vzStar wzStar
           FhxStar FhyStar FhzStar FcxStar FcyStar FczStar
-      3D: as 2D with qw qx qy qz in place of angle and wxStar wyStar wzStar
-          in place of wzStar
+      3D: as 2D with wxStar wyStar wzStar in place of wzStar
 
-    x: centre of mass [m]; angle: rotation about z [deg], continuous in time
-    (unwrapped: successive rows never jump by 360); q: unit quaternion
-    body -> world; v [m/s], w (omega) [1/s]; Fh: hydrodynamic force (the
-    external force fExt the DEM held over its last advance) [N], Fc: mean
-    contact force of the last advance (fContact) [N]; in 2D forces are per
-    the mesh depth as the DEM's are.
+    with the scales of blockScales written in the file header:
+        t* = t/T,  x* = x/L,  v* = v/U,  w* = omega T,  F* = F/W
+    x: centre of mass, v: velocity, omega: angular velocity; Fh: the
+    hydrodynamic force (the external force fExt the DEM held over its last
+    advance, blockState.dat's Fhydro), Fc: the mean contact force of the
+    last advance (fContact, blockState.dat's Fcontact); in 2D forces are
+    per the mesh depth as the DEM's are.
+    L = 2 max(|offset| + radius) over the reference block's elements (the
+    block length), U = sqrt((rho_p/rho_l - 1) |g| L), T = L/U,
+    W = (rho_p - rho_l) |g| V_block (submerged weight). The dimensional
+    values are the Star columns times these scales, or blockState.dat's.
 
     The header also lists every written block's elements (offset in the body
     frame and radius, lines "# element <block> <element> ox oy oz r"), so
-    that outlines can be drawn from the table alone
-    (tools/plotBlockSettling.py).
-
-    Dimensionless forms ("Star"), with the scales of blockScales written in
-    the file header:
-        t* = t/T,  x* = x/L,  v* = v/U,  w* = w T,  F* = F/W
-    L = 2 max(|offset| + radius) over the reference block's elements (the
-    block length), U = sqrt((rho_p/rho_l - 1) |g| L), T = L/U,
-    W = (rho_p - rho_l) |g| V_block (submerged weight).
+    that outlines can be drawn with blockState.dat's poses
+    (tools/plotBlockSettling.py, tools/blockTables.py).
 
 Usage
     Example of function object specification (system/controlDict):
@@ -73,7 +73,7 @@ Usage
     \endtable
     and the writeFile entries (writePrecision, writeToFile) and the usual
     function object controls.  Needs a solver that registers a blockSystem
-    (blockSettlingFoam); elsewhere it is a FatalError.
+    (blockSettlingFoam, clumpDEMFoam); elsewhere it is a FatalError.
 
 See also
     Foam::blockSystem
@@ -118,9 +118,6 @@ class blockKinematics
 
         //- Blocks to write (empty: all)
         labelList selected_;
-
-        //- Last angle per block [deg] (for unwrapping), NaN: none yet
-        scalarList lastAngle_;
 
         //- Scales computed?
         bool scalesSet_;
@@ -175,10 +172,6 @@ public:
 
         //- Append the rows of the current time
         virtual bool write();
-
-        //- The continuous 2D angle [deg] nearest to previous whose value
-        //- modulo 360 is angle (previous NaN: angle itself)
-        static scalar unwrap(const scalar angle, const scalar previous);
 };
 
 
