@@ -1,21 +1,25 @@
 # Copyright (C) 2026 the blockSettling authors
 # SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
-"""Check blockKinematics and depositProfile on a dry DEM run (clumpDEMFoam).
+"""Check blockKinematics and depositProfile on a dry DEM run (clumpDEMFoam
+-tableEveryStep: blockSystem's table, blockState.dat, has every step).
 
 - Scales in the blockKinematics header against their formulas: L = 2 (1.5 a
   + r) of the plate, U = sqrt((rho_p/rho_l - 1) |g| L), T = L/U,
   W = (rho_p - rho_l) |g| 4 pi r^2 depth.
-- The plate (block 6) in free flight: x = x0 + vx0 t, y = y0 + vy0 t - g t^2/2,
-  angle = 30 deg + omega t (unwrapped), no contact, no fluid force; the
-  dimensionless columns are the dimensional ones over the scales.
-- Positions and angles equal blockSystem's own table (blockState.dat) at the
-  times both have.
+- The plate (block 6) in free flight (blockState.dat): x = x0 + vx0 t,
+  y = y0 + vy0 t - g t^2/2, angle = 30 deg + omega t (unwrapped), no
+  contact, no fluid force.
+- blockKinematics writes only the dimensionless columns, every step: each
+  Star column equals blockState.dat's value at the same time and block over
+  the header's scale (t/T, x/L, v/U, omega T, F/W), so a wrong value of
+  either writer fails.
 - depositProfile: 6 of 7 blocks at rest, all 6 in the mound (a stepped
   pyramid of plates: 3, 2, 1); peak height, footprint and width against the
   pyramid's geometry and an independent computation from the element
-  positions (blockKinematics.dat and its element lines); flank angles of the
-  staircase (steps 2 cm wide, 1 cm high: atan(1/2) = 26.6 deg) within a few
-  degrees; profile.dat at the write times with max H = peakHeight.
+  positions (blockState.dat's poses and blockKinematics' element lines);
+  flank angles of the staircase (steps 2 cm wide, 1 cm high: atan(1/2) =
+  26.6 deg) within a few degrees; profile.dat at the write times with
+  max H = peakHeight.
 
 Usage: check.py <case dir>; exit 0 when all checks pass."""
 import glob
@@ -41,25 +45,58 @@ def one(case, pattern):
     return paths[0]
 
 
-def header_values(lines):
-    out = {}
-    for h in lines:
-        if ':' in h:
-            k, _, v = h.partition(':')
-            try:
-                out[k.strip()] = float(v)
-            except ValueError:
-                pass
-    return out
+def tables(case):
+    """(blockKinematics table, blockState table) of the case, or None when
+    either file is not there once."""
+    kpath = one(case, 'blockKinematics/*/blockKinematics.dat')
+    spath = one(case, 'blocks/*/blockState.dat')
+    if kpath is None or spath is None:
+        return None
+    return blockTables.read(kpath), blockTables.read(spath)
+
+
+def dimensional(star, L, U, T, W):
+    """(blockState.dat column, factor) of a Star column: Star = column
+    times factor."""
+    base = star[:-len('Star')]
+    if base == 't':
+        return 'time', 1 / T
+    if base in ('x', 'y', 'z'):
+        return base, 1 / L
+    if base[0] == 'v':
+        return base, 1 / U
+    if base[0] == 'w':
+        return 'omega_' + base[1], T
+    return {'Fh': 'Fhydro_', 'Fc': 'Fcontact_'}[base[:2]] + base[2], 1 / W
+
+
+def star_error(kin, state, L, U, T, W):
+    """(rows of kin matched with a row of state of the same block and time,
+    number of Star columns, max relative error of Star against the state's
+    value times the factor)."""
+    stars = [n for n in kin.names if n.endswith('Star')]
+    st, sb = state.col('time'), state.col('block')
+    nmatch, err = 0, 0.0
+    for r in kin.records():
+        i = np.flatnonzero((sb == r.block) & (abs(st - r.Time) < 1e-9))
+        if len(i) != 1:
+            continue
+        nmatch += 1
+        row = state.rows[i[0]]
+        for s in stars:
+            name, f = dimensional(s, L, U, T, W)
+            want = row[state.index(name)] * f
+            err = max(err, abs(r[s] - want) / max(abs(want), 1e-30))
+    return nmatch, len(stars), err
 
 
 def main(case):
-    path = one(case, 'blockKinematics/*/blockKinematics.dat')
-    if path is None:
+    found = tables(case)
+    if found is None:
         return report('checks')
-    names, rows, head = read_table(path)
-    hv = header_values(head)
-    col = {n: i for i, n in enumerate(names)}
+    kin, state = found
+    hv = kin.header
+    hv = {k: float(v) for k, v in hv.items() if k in ('L', 'U', 'T', 'W')}
 
     L = 2 * (1.5 * A + R)
     U = np.sqrt((RHO_P / RHO_L - 1) * G * L)
@@ -70,56 +107,47 @@ def main(case):
     check('header T / (L/U) - 1', hv.get('T', 0) / (L / U) - 1, -1e-9, 1e-9)
     check('header W / (submerged weight) - 1', hv.get('W', 0) / W - 1,
           -2e-3, 2e-3)
-    elements = np.array([[float(x) for x in h.split()[1:]] for h in head
-                         if h.startswith('element ') and '<' not in h])
-    check('element lines in the header (7 plates x 4)', len(elements), 28, 28)
+    elements = blockTables.elements(kin)
+    check('element lines in the header (7 plates x 4)',
+          sum(len(e) for e in elements.values()), 28, 28)
+    check('no dimensional columns in blockKinematics.dat (x, angle, vx, wz,'
+          ' Fhx, Fcx)', sum(kin.has(n) for n in ('x', 'angle', 'vx', 'wz',
+                                                 'Fhx', 'Fcx')), 0, 0)
 
-    b = rows[:, col['block']]
-    tk = rows[:, col['Time']]
-    check('rows per time = 7 blocks', len(rows) / len(np.unique(tk)),
+    tk = kin.col('Time')
+    check('rows per time = 7 blocks', len(kin) / len(np.unique(tk)),
           7, 7)
-    p = rows[b == PLATE]
-    t = p[:, col['Time']]
-    check('plate rows (one per step)', len(p), 50, 50)
+    check('plate rows (one per step)', len(kin.where(block=PLATE)), 50, 50)
+    sp = state.where(block=PLATE)
+    check('blockState.dat plate rows (the initial one and one per step)',
+          len(sp), 51, 51)
+    t = sp.col('time')
     xe = X0[0] + V0[0] * t
     ye = X0[1] + V0[1] * t - 0.5 * G * t * t
-    check('plate max|x - (x0 + vx0 t)| [m]', np.max(abs(p[:, col['x']] - xe)),
+    check('plate max|x - (x0 + vx0 t)| [m]', np.max(abs(sp.col('x') - xe)),
           0, 1e-6)
     check('plate max|y - (y0 + vy0 t - g t^2/2)| [m]',
-          np.max(abs(p[:, col['y']] - ye)), 0, 1e-5)
+          np.max(abs(sp.col('y') - ye)), 0, 1e-5)
     check('plate max|vy - (vy0 - g t)| [m/s]',
-          np.max(abs(p[:, col['vy']] - (V0[1] - G * t))), 0, 1e-4)
+          np.max(abs(sp.col('vy') - (V0[1] - G * t))), 0, 1e-4)
     check('plate max|angle - (30 + omega t)| [deg]',
-          np.max(abs(p[:, col['angle']] - (ANGLE0 + np.degrees(OMEGA * t)))),
+          np.max(abs(sp.col('angle') - (ANGLE0 + np.degrees(OMEGA * t)))),
           0, 1e-6)
     check('plate last angle > 180 deg (unwrapped, 30 + 57.3)',
-          p[-1, col['angle']], 87, 88)
+          sp.last().angle, 87, 88)
     check('plate max|Fc| + |Fh| [N]',
-          np.max(abs(p[:, [col[k] for k in ('Fcx', 'Fcy', 'Fhx', 'Fhy')]])),
+          max(np.max(abs(sp.col(k))) for k in ('Fcontact_x', 'Fcontact_y',
+                                               'Fhydro_x', 'Fhydro_y')),
           0, 0)
     T = L / U
-    star = [('tStar', 'Time', 1 / T), ('xStar', 'x', 1 / L),
-            ('yStar', 'y', 1 / L), ('vyStar', 'vy', 1 / U),
-            ('wzStar', 'wz', T)]
-    err = max(np.max(abs(rows[:, col[s]] - rows[:, col[d]] * f)
-                     / np.maximum(abs(rows[:, col[d]] * f), 1e-30))
-              for s, d, f in star)
-    check('dimensionless columns: max rel. error', err, 0, 1e-9)
-
-    # blockSystem's own table
-    bpath = one(case, 'blocks/*/blockState.dat')
-    if bpath is not None:
-        bs = blockTables.read(bpath)
-        nmatch, dx, da = 0, 0.0, 0.0
-        for r in bs.records():
-            m = rows[(abs(tk - r.time) < 1e-12) & (b == r.block)]
-            if len(m):
-                nmatch += 1
-                dx = max(dx, np.max(abs(m[0, [col['x'], col['y']]] - [r.x, r.y])))
-                da = max(da, abs(((m[0, col['angle']] - r.angle) + 180) % 360 - 180))
-        check('rows matched with blockState.dat', nmatch, 7, len(bs))
-        check('max|x - blockState x| [m]', dx, 0, 1e-9)
-        check('max|angle - blockState angle| (mod 360) [deg]', da, 0, 1e-6)
+    nmatch, nstar, err = star_error(kin, state, hv.get('L', L),
+                                    hv.get('U', U), hv.get('T', T),
+                                    hv.get('W', W))
+    check('blockKinematics rows matched with blockState.dat', nmatch,
+          len(kin), len(kin))
+    check('Star columns (2D: 14)', nstar, 14, 14)
+    check('Star columns = blockState.dat / scales: max rel. error', err,
+          0, 1e-9)
 
     # depositProfile
     dpath = one(case, 'mound/*/depositProfile.dat')
@@ -134,13 +162,17 @@ def main(case):
     check('nAtRest (the flying plate is not)', last[dcol['nAtRest']], 6, 6)
     check('nInMound', last[dcol['nInMound']], 6, 6)
     # element circles of the pile at the last time, from the table
-    pile = rows[(abs(tk - tl) < 1e-12) & (b < PLATE)]
+    st = state.col('time')
+    pile = [r for r, ti in zip(state.records(), st)
+            if abs(ti - tl) < 1e-9 and r.block < PLATE]
     cx, cy = [], []
     for r in pile:
-        a = np.radians(r[col['angle']])
-        for e in elements[elements[:, 0] == r[col['block']]]:
-            cx.append(r[col['x']] + np.cos(a) * e[2] - np.sin(a) * e[3])
-            cy.append(r[col['y']] + np.sin(a) * e[2] + np.cos(a) * e[3])
+        a = np.radians(r.angle)
+        for e in elements[int(r.block)]:
+            cx.append(r.x + np.cos(a) * e[0] - np.sin(a) * e[1])
+            cy.append(r.y + np.sin(a) * e[0] + np.cos(a) * e[1])
+    check('pile: blockState.dat rows at the last profile time', len(pile),
+          6, 6)
     cx, cy = np.array(cx), np.array(cy)
     # sampled at bin centres: within ds/2 of the top, r - sqrt(r^2 - ds^2/4)
     ds = 1e-4

@@ -1,23 +1,25 @@
 # Copyright (C) 2026 the blockSettling authors
 # SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
-"""Check blockKinematics in 3D (clumpDEMFoam on a 3D box): a plate of 4
-spheres in free flight, tilted 30 deg about x and spinning about x (a
-principal axis, so omega is constant):
+"""Check blockKinematics in 3D (clumpDEMFoam -tableEveryStep on a 3D box): a
+plate of 4 spheres in free flight, tilted 30 deg about x and spinning about
+x (a principal axis, so omega is constant):
     x = x0 + v0 t + g t^2/2,  q = (cos(th/2), sin(th/2), 0, 0),
-    th = 30 deg + omega t;
-the header's scales use the sphere union's volume, W = (rho_p - rho_l) |g|
-4 (4/3 pi r^3), and the dimensionless columns are the dimensional ones over
-the scales.  Then the tilt figure of tools/plotBlockSettling.py (3D tilt
-= 2 acos|qw|) must equal th.
+    th = 30 deg + omega t
+in blockSystem's table (blockState.dat); the blockKinematics header's scales
+use the sphere union's volume, W = (rho_p - rho_l) |g| 4 (4/3 pi r^3), and
+its Star columns (wxStar wyStar wzStar in 3D) are blockState.dat's values
+over the scales.  Then the tilt figure of tools/plotBlockSettling.py (3D
+tilt = 2 acos|qw|) must equal th.
 
 Usage: check3D.py <case dir> (tools/ on PYTHONPATH); exit 0 when all checks pass."""
-import glob
 import os
 import sys
 import numpy as np
 
-from regressionTools import read_table, check, report
+from regressionTools import check, report
 import plotBlockSettling as pbs
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import check as base                     # this folder's check.py  # noqa: E402
 
 R, A = 0.005, 0.01
 RHO_P, RHO_L, G = 2300.0, 1000.0, 9.81
@@ -25,24 +27,19 @@ X0, V0 = np.array([0, 0.15, 0]), np.array([0.1, -0.5, 0.2])
 TH0, OMEGA = np.radians(30), 20.0
 
 case = sys.argv[1]
-paths = glob.glob(os.path.join(case, 'postProcessing', 'blockKinematics',
-                               '*', 'blockKinematics.dat'))
-check('blockKinematics.dat files', len(paths), 1, 1)
-if len(paths) != 1:
+found = base.tables(case)
+check('blockKinematics.dat and blockState.dat files', found is not None, 1, 1)
+if found is None:
     sys.exit(report('3D checks'))
-names, rows, head = read_table(paths[0])
-col = {n: i for i, n in enumerate(names)}
-hv = {}
-for h in head:
-    k, _, v = h.partition(':')
-    try:
-        hv[k.strip()] = float(v)
-    except ValueError:
-        pass
+kin, state = found
+hv = {k: float(v) for k, v in kin.header.items()
+      if k in ('nDim', 'L', 'U', 'T', 'W')}
 
 check('header nDim', hv.get('nDim', 0), 3, 3)
-for k in ('qw', 'qx', 'qy', 'qz', 'wxStar', 'wyStar'):
-    check('column %s present' % k, float(k in col), 1, 1)
+for k in ('wxStar', 'wyStar', 'wzStar'):
+    check('blockKinematics column %s present' % k, float(kin.has(k)), 1, 1)
+for k in ('qw', 'qx', 'qy', 'qz'):
+    check('blockState.dat column %s present' % k, float(state.has(k)), 1, 1)
 L = 2 * (1.5 * A + R)
 U = np.sqrt((RHO_P / RHO_L - 1) * G * L)
 W = (RHO_P - RHO_L) * G * 4 * 4 / 3 * np.pi * R ** 3
@@ -53,8 +50,12 @@ check('header U / sqrt((rho_p/rho_l - 1) g L) - 1', hv.get('U', 0) / U - 1,
 check('header W / (submerged weight of 4 spheres) - 1',
       hv.get('W', 0) / W - 1, -2e-3, 2e-3)
 
-t = rows[:, col['Time']]
-check('rows (one per step)', len(rows), 50, 50)
+check('rows (one per step)', len(kin), 50, 50)
+names, rows = state.names, state.array()
+col = {n: i for i, n in enumerate(names)}
+t = rows[:, col['time']]
+check('blockState.dat rows (the initial one and one per step)', len(rows),
+      51, 51)
 gvec = np.array([0, -G, 0])
 xe = X0[None, :] + V0[None, :] * t[:, None] + 0.5 * gvec[None, :] * t[:, None] ** 2
 x = rows[:, [col['x'], col['y'], col['z']]]
@@ -66,14 +67,14 @@ qe = np.stack([np.cos(th / 2), np.sin(th / 2), 0 * t, 0 * t], axis=1)
 check('max|q - (cos th/2, sin th/2, 0, 0)|', np.max(abs(sign * q - qe)),
       0, 1e-9)
 check('max||q| - 1|', np.max(abs(np.linalg.norm(q, axis=1) - 1)), 0, 1e-12)
-check('max|wx - omega| [1/s]', np.max(abs(rows[:, col['wx']] - OMEGA)), 0,
-      1e-9)
-star = [('tStar', 'Time', 1 / T), ('zStar', 'z', 1 / L),
-        ('vzStar', 'vz', 1 / U), ('wxStar', 'wx', T)]
-err = max(np.max(abs(rows[:, col[s]] - rows[:, col[d]] * f)
-                 / np.maximum(abs(rows[:, col[d]] * f), 1e-30))
-          for s, d, f in star)
-check('dimensionless columns: max rel. error', err, 0, 1e-9)
+check('max|wx - omega| [1/s]', np.max(abs(rows[:, col['omega_x']] - OMEGA)),
+      0, 1e-9)
+nmatch, nstar, err = base.star_error(kin, state, hv.get('L', L),
+                                     hv.get('U', U), hv.get('T', T),
+                                     hv.get('W', W))
+check('blockKinematics rows matched with blockState.dat', nmatch, 50, 50)
+check('Star columns (3D: 16)', nstar, 16, 16)
+check('Star columns = blockState.dat / scales: max rel. error', err, 0, 1e-9)
 
 tilt = pbs.tilt(names, rows)
 check('plot tool 3D tilt - th [deg]', np.max(abs(tilt - np.degrees(th))),

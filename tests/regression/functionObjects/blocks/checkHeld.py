@@ -1,10 +1,12 @@
 # Copyright (C) 2026 the blockSettling authors
 # SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
-"""Check a staged release on the dry DEM run of check.py's case (clumpDEMFoam),
-with the flying plate (block 6) given releaseTime 0.02 instead of a velocity.
+"""Check a staged release on the dry DEM run of check.py's case (clumpDEMFoam
+-tableEveryStep), with the flying plate (block 6) given releaseTime 0.02
+instead of a velocity.
 
 - Until t = 0.02 the plate is held where it is: x, y, angle exactly the
-  initial ones, v = 0 (blockKinematics rows).
+  initial ones, v = 0 (blockState.dat rows; blockKinematics has its row
+  every step).
 - After, it falls from rest: y = y0 - g (t - 0.02)^2/2, x and angle fixed.
 - depositProfile does not count it while it is held (nAtRest 6, the pile
   only), though a held block has v = 0; at the end it is in flight.
@@ -23,30 +25,31 @@ T_RELEASE = 0.02
 
 
 def main(case):
-    path = one(case, 'blockKinematics/*/blockKinematics.dat')
-    if path is None:
+    found = base.tables(case)
+    if found is None:
         return report('checks')
-    names, rows, _ = read_table(path)
-    col = {n: i for i, n in enumerate(names)}
-    p = rows[rows[:, col['block']] == PLATE]
-    t = p[:, col['Time']]
+    kin, state = found
+    tk = kin.where(block=PLATE).col('Time')
+    check('plate rows held (t < 0.02, one per step)',
+          (tk < T_RELEASE - 1e-9).sum(), 19, 20)
+    p = state.where(block=PLATE)
+    t = p.col('time')
     held = t < T_RELEASE - 1e-9
-    check('plate rows held (t < 0.02, one per step)', held.sum(), 19, 20)
+    x, y, angle, vx, vy = (p.col(k) for k in ('x', 'y', 'angle', 'vx', 'vy'))
     check('held: max|x - x0| + |y - y0| [m]',
-          np.max(abs(p[held, col['x']] - X0[0]) + abs(p[held, col['y']] - X0[1])),
-          0, 0)
+          np.max(abs(x[held] - X0[0]) + abs(y[held] - X0[1])), 0, 0)
     check('held: max|v| [m/s]',
-          np.max(abs(p[held][:, [col['vx'], col['vy']]])), 0, 0)
+          max(np.max(abs(vx[held])), np.max(abs(vy[held]))), 0, 0)
     fr = ~held
     ye = X0[1] - 0.5 * G * (t[fr] - T_RELEASE)**2
     check('released: max|y - (y0 - g (t - 0.02)^2/2)| [m]',
-          np.max(abs(p[fr, col['y']] - ye)), 0, 1e-6)
+          np.max(abs(y[fr] - ye)), 0, 1e-6)
     check('released: max|x - x0| [m] (from rest)',
-          np.max(abs(p[fr, col['x']] - X0[0])), 0, 1e-12)
+          np.max(abs(x[fr] - X0[0])), 0, 1e-12)
     check('released: max|angle - 30 deg|',
-          np.max(abs(p[fr, col['angle']] - ANGLE0)), 0, 1e-9)
+          np.max(abs(angle[fr] - ANGLE0)), 0, 1e-9)
     check('released: last vy [m/s] = -g (0.05 - 0.02)',
-          p[-1, col['vy']], -G * 0.03 * 1.001, -G * 0.03 * 0.999)
+          vy[-1], -G * 0.03 * 1.001, -G * 0.03 * 0.999)
 
     dpath = one(case, 'mound/*/depositProfile.dat')
     if dpath is not None:
