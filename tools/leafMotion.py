@@ -101,10 +101,10 @@ def main(argv=None):
     L, U, T = (float(header[k]) for k in ('L', 'U', 'T'))
     block = state.where(block=args.block)
     col = {n: i for i, n in enumerate(block.names)}
-    # the rows of the steps: the initial state at the start time is left out
     rows = block.array()
-    rows = rows[rows[:, col['time']] > rows[0, col['time']]] if len(rows) \
-        else rows
+    if len(rows):
+        # the rows of the steps: the initial state at the start time is out
+        rows = rows[rows[:, col['time']] > rows[0, col['time']]]
 
     contact = np.hypot(rows[:, col['Fcontact_x']],
                        rows[:, col['Fcontact_y']]) > 0

@@ -15,9 +15,9 @@ Needs ASCII fields and the cell centres C of any one time (postProcess
 -func writeCellCentres -latestTime). The blocks are drawn from blockSystem's
 table (postProcessing/blocks/*/blockState.dat: centre, angle or quaternion)
 with the elements the blockKinematics header lists in each block's own
-frame: at each snapshot time the row nearest in time is drawn. Colours: log10 of the field
-(--linear: the field itself), clipped to 4 decades below its maximum over
-the snapshots. Writes DIR/snapshots.png (one panel per time) and
+frame: at each snapshot time the row nearest in time is drawn. Colours:
+log10 of the field (--linear: the field itself), clipped to 4 decades below
+its maximum over the snapshots. Writes DIR/snapshots.png (one panel per time) and
 DIR/snapshot_<time>.png.
 """
 import argparse
