@@ -20,7 +20,10 @@ Description
     The dimensional state of every block (centre, angle about z or
     quaternion, v, omega, hydrodynamic and contact force and torque) is
     blockSystem's table, postProcessing/blocks/<startTime>/blockState.dat
-    (see Foam::blockSystem); this table holds only its dimensionless forms,
+    (see Foam::blockSystem; blockSettlingFoam writes it every step,
+    clumpDEMFoam at write times or with -tableEveryStep every step), and so
+    is the tilt (angle or quaternion, dimensionless already); this table
+    holds only the dimensionless forms,
     one row per block per call of write() (default: every time step) in
     postProcessing/<name>/<startTime>/blockKinematics.dat, columns
 
