@@ -130,7 +130,9 @@ def main(argv=None):
         _, sn, sd = srs
         sc = {n: i for i, n in enumerate(sn)}
         ts = sd[:, sc['Time']]
-        keep = ts <= t[-1]
+        # up to the free fall's last step (its time written with fewer
+        # digits there: within half a step)
+        keep = ts <= t[-1] + 0.5*np.min(np.diff(t))
         key = next((n for n in sn if n.lower().startswith('mean(mags')
                     or n.lower() == 'mags'), None)
         if key is not None:
