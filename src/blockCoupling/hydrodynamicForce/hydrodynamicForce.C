@@ -111,7 +111,10 @@ void Foam::hydrodynamicForce::apply
         vector F(Zero);
         vector T(Zero);
 
-        if (coverage_.discreteMass(b) > VSMALL && !B.fixed)
+        // (a held block waits for its release at rest: it gets no force,
+        // which would act at its release; a fixed block's force is
+        // reported, the DEM does not move it)
+        if (coverage_.discreteMass(b) > VSMALL && !B.held())
         {
             F = B.mass*(dv[b]/dt - gv);
             T = motion_.inertia(b) & (dw[b]/dt);

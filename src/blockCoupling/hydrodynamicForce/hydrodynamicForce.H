@@ -38,8 +38,10 @@ Description
     are the mean contact force and torque of the previous DEM advance; with
     the contact body force on (contactBodyForce) the flow step has already
     applied them, so they are taken out of F_b, T_b. Sums are reduced over
-    processors. A fixed or held block, or one that covers no cell, gets no
-    force.
+    processors. A block that covers no cell, or is held for a staged
+    release, gets no force; a fixed block gets its force computed and
+    reported (the force on a body held in a flow), and the DEM does not
+    move it.
 
 SourceFiles
     hydrodynamicForce.C
