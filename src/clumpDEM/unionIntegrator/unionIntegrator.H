@@ -1,10 +1,6 @@
 /*---------------------------------------------------------------------------*\
   blockSettling: clumpDEM core
--------------------------------------------------------------------------------
-License
-    Copyright (C) 2026 the blockSettling authors. This file is part of
-    blockSettling, free software under the GNU General Public License,
-    version 3 or (at your option) any later version; see LICENSE.
+  Copyright (C) 2026 the blockSettling authors; GPL-3.0-or-later, see LICENSE
 -------------------------------------------------------------------------------
 Description
     Volume, first and second moments of the UNION of discs (2D) or spheres

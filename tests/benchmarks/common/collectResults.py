@@ -22,6 +22,7 @@ SECTIONS = [
     ('parallel', 'parallel', 'Parallel speed-up'),
     ('scaling', 'scaling', 'Scaling with cells, covered cells and blocks'),
     ('settlingDiskSweep', 'sweep', 'Speed against error: settling disk'),
+    ('addedMass', 'addedMass', 'Added mass: a disk released from rest'),
 ]
 
 

@@ -1,10 +1,6 @@
 /*---------------------------------------------------------------------------*\
   blockSettling: unit tests of the clumpDEM contact laws
--------------------------------------------------------------------------------
-License
-    Copyright (C) 2026 the blockSettling authors. This file is part of
-    blockSettling, free software under the GNU General Public License,
-    version 3 or (at your option) any later version; see LICENSE.
+  Copyright (C) 2026 the blockSettling authors; GPL-3.0-or-later, see LICENSE
   Chung & Ooi (2011) tests 1-5 (method.md section 7), the no-tension
   restitution, friction on an incline.
 \*---------------------------------------------------------------------------*/
