@@ -26,6 +26,14 @@ inline material makeMaterial
     return material{name, rho, E, nu, mu, e};
 }
 
+//- Default DEM settings without gravity
+inline settings weightless()
+{
+    settings s;
+    s.gravity = vector::Zero();
+    return s;
+}
+
 //- A world with one material, one single-element shape of radius R and
 //  (optionally) a floor y = 0 (normal +y); no gravity.  2D: depth 2R (a
 //  disc slab 1.5 times the sphere's mass, so overlaps stay small)

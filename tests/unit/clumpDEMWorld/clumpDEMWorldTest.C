@@ -174,9 +174,7 @@ TEST(clumpDEMWorld, momentumConservedInBlockCollision)
 {
     // Two tumbling 3D clumps with friction and damping, no walls/gravity:
     // linear and angular momentum (about the origin) to round-off
-    settings s;
-    s.gravity = vector::Zero();
-    world w(s);
+    world w(weightless());
     w.addMaterial(makeMaterial(2500, 1e7, 0.25, 0.6, 0.3));
     w.addShape(shape::named("cross", 0.01, 0.015, 0, "cr", 3, 1));
     w.addShape(shape::named("plate", 0.01, 0.012, 4, "pl", 3, 1));
@@ -525,9 +523,7 @@ TEST(clumpDEMWorld, torqueFreeSymmetricTopPrecesses)
     // Plate of 3 spheres along body x: axisymmetric, I_t about y and z.
     // Torque free: L fixed, the symmetry axis e precesses about L at
     // Omega = |L|/I_t (the gyroscopic term); kinetic energy constant
-    settings s;
-    s.gravity = vector::Zero();
-    world w(s);
+    world w(weightless());
     w.addMaterial(makeMaterial(1000, 1e9, 0.25, 0.5, 0.5));
     w.addShape(shape::named("plate", 0.1, 0.15, 3, "top", 3, 1));
     const vector omega0(3, 1, 0.5);
@@ -556,6 +552,17 @@ TEST(clumpDEMWorld, torqueFreeSymmetricTopPrecesses)
 }
 
 
+//- A world of settings s with one material and one 2x2 square shape of
+//  element radius 0.01 (the blocks of the sleeping and held-block tests)
+std::unique_ptr<world> squareWorld(const settings& s)
+{
+    auto w = std::make_unique<world>(s);
+    w->addMaterial(makeMaterial(2400, 1e8, 0.2, 0.5, 0.2));
+    w->addShape(shape::named("square2x2", 0.01, 0, 0, "sq", 2, 0.05));
+    return w;
+}
+
+
 TEST(clumpDEMWorld, sleepingBlocksStayPutAndWakeWhenLoaded)
 {
     // Three squares resting on the floor fall asleep; a fourth dropped on
@@ -570,9 +577,7 @@ TEST(clumpDEMWorld, sleepingBlocksStayPutAndWakeWhenLoaded)
     s.wakeForce = 0.05;
     auto make = [&s]()
     {
-        auto w = std::make_unique<world>(s);
-        w->addMaterial(makeMaterial(2400, 1e8, 0.2, 0.5, 0.2));
-        w->addShape(shape::named("square2x2", 0.01, 0, 0, "sq", 2, 0.05));
+        auto w = squareWorld(s);
         w->addWall({"floor", vector::Zero(), vector(0, 1, 0)});
         for (int i = 0; i < 3; ++i)
         {
@@ -675,9 +680,7 @@ TEST(clumpDEMWorld, heldBlocksWaitForTheirReleaseTime)
     s.depth = 0.05;
     auto make = [&s]()
     {
-        auto w = std::make_unique<world>(s);
-        w->addMaterial(makeMaterial(2400, 1e8, 0.2, 0.5, 0.2));
-        w->addShape(shape::named("square2x2", 0.01, 0, 0, "sq", 2, 0.05));
+        auto w = squareWorld(s);
         w->addBlock(0, 0, vector(0, 1, 0), identity(), vector::Zero(), vector::Zero());
         w->addBlock(0, 0, vector(0.1, 1, 0), identity(), vector(0.5, 0, 0), vector(0, 0, 3));
         w->holdUntil(1, 0.05);
