@@ -4,7 +4,8 @@
 U(y) = 4 Um y (H - y)/H^2, into the inlet patch of 0/U as a nonuniform
 List<vector>, at the inlet's face centres read from constant/polyMesh
 (ascii, as blockMesh writes it with this case's controlDict). Replaces the
-inlet's `value uniform (0 0 0);`.
+inlet's value entry, whatever it holds (uniform (0 0 0) from 0.orig, or
+the coarse mesh's staircase after mapFields).
 
 Usage: inletProfile.py [Um [H [patch]]]  (in the case folder; defaults 1.5,
 0.41, inlet)"""
@@ -43,7 +44,7 @@ for f in faces[start:start + nFaces]:
     values.append('(%.10g 0 0)' % (4*Um*y*(H - y)/H**2))
 
 s = open('0/U').read()
-m = re.search(r'\b' + patch + r'\s*\{[^}]*?(value\s+uniform \(0 0 0\);)', s)
+m = re.search(r'\n\s*' + patch + r'\s*\{[^}]*?(value\s[^;]*;)', s)
 field = ('value           nonuniform List<vector>\n%d\n(\n%s\n);'
          % (len(values), '\n'.join(values)))
 s = s[:m.start(1)] + field + s[m.end(1):]
