@@ -18,7 +18,11 @@ interpolation between steps) give the periods; over the last K of them
 mean period, and prints them against the published ranges (c_D,max
 3.22-3.24, c_L,max 0.99-1.01, St 0.295-0.305) with the error against the
 nearer end of each range, and the spread over those periods (how periodic
-the end of the run is). Writes CASE/forceCoefficients.dat (t c_D c_L) and
+the end of the run is). The maxima are those of the running median over
+--median M steps (default 11, centred): the force of a step jumps where
+the time step changes by a percent or more (the Courant control, a write
+time) and relaxes over about ten steps, and the maxima of the raw series,
+also printed, are those jumps. Writes CASE/forceCoefficients.dat (t c_D c_L) and
 CASE/forceCoefficients.png."""
 import argparse
 import os
@@ -39,6 +43,12 @@ def error(value, low, high):
     return 0.0
 
 
+def running_median(y, m):
+    """Centred running median over m steps (fewer at the ends)."""
+    h = m//2
+    return np.array([np.median(y[max(0, i - h):i + h + 1]) for i in range(len(y))])
+
+
 def up_crossings(t, y):
     """Times at which y crosses zero upwards, linearly interpolated."""
     i = np.nonzero((y[:-1] < 0) & (y[1:] >= 0))[0]
@@ -50,6 +60,7 @@ def main():
     ap.add_argument('case')
     ap.add_argument('dz', type=float, help='mesh depth [m]')
     ap.add_argument('--periods', type=int, default=5)
+    ap.add_argument('--median', type=int, default=11)
     ap.add_argument('--D', type=float, default=0.1)
     ap.add_argument('--Umean', type=float, default=1.0)
     ap.add_argument('--rho', type=float, default=1.0)
@@ -67,6 +78,7 @@ def main():
                header='t [s]  c_D  c_L  (2 F/(rho U_mean^2 D), F per unit '
                       'length = Fhydro/%g)' % a.dz)
 
+    cDm, cLm = running_median(cD, a.median), running_median(cL, a.median)
     tc = up_crossings(t, cL)
     n = min(a.periods, len(tc) - 1)
     print('cylinderChannel: %d steps to t = %.4g s, %d upward zero crossings '
@@ -79,14 +91,17 @@ def main():
         t0, t1 = tc[-n - 1], tc[-1]
         T = np.diff(tc[-n - 1:])
         win = (t >= t0) & (t <= t1)
-        cDmax = [cD[(t >= p) & (t <= q)].max() for p, q in zip(tc[-n - 1:-1], tc[-n:])]
-        cLmax = [cL[(t >= p) & (t <= q)].max() for p, q in zip(tc[-n - 1:-1], tc[-n:])]
-        values = (cD[win].max(), cL[win].max(), a.D/(a.Umean*T.mean()))
-        print('last %d periods, t = %.4g to %.4g s: T = %.5g s (%.5g to %.5g), '
-              'per period c_D,max %.4f to %.4f, c_L,max %.4f to %.4f, '
-              'mean c_D %.4f'
-              % (n, t0, t1, T.mean(), T.min(), T.max(), min(cDmax), max(cDmax),
-                 min(cLmax), max(cLmax), cD[win].mean()))
+        cDmax = [cDm[(t >= p) & (t <= q)].max() for p, q in zip(tc[-n - 1:-1], tc[-n:])]
+        cLmax = [cLm[(t >= p) & (t <= q)].max() for p, q in zip(tc[-n - 1:-1], tc[-n:])]
+        values = (cDm[win].max(), cLm[win].max(), a.D/(a.Umean*T.mean()))
+        print('last %d periods, t = %.4g to %.4g s (%d steps): T = %.5g s '
+              '(%.5g to %.5g), per period c_D,max %.4f to %.4f, c_L,max %.4f '
+              'to %.4f (median of %d steps), mean c_D %.4f, c_L %.4f to %.4f'
+              % (n, t0, t1, win.sum(), T.mean(), T.min(), T.max(), min(cDmax),
+                 max(cDmax), min(cLmax), max(cLmax), a.median, cD[win].mean(),
+                 cLm[win].min(), cLm[win].max()))
+        print('raw maxima (single steps): c_D,max %.4f, c_L,max %.4f'
+              % (cD[win].max(), cL[win].max()))
         print('%-8s %9s %14s %9s' % ('', 'measured', 'published', 'error'))
         for (name, low, high), v in zip(RANGES, values):
             print('%-8s %9.4f %6.3f - %5.3f %+8.2f %%'
