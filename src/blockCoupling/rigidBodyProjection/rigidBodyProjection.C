@@ -173,60 +173,6 @@ void Foam::rigidBodyProjection::overwrite
 }
 
 
-void Foam::rigidBodyProjection::project
-(
-    volVectorField& U,
-    surfaceScalarField& phi,
-    const volScalarField& rho,
-    pisoControl& piso,
-    const label pRefCell
-)
-{
-    const surfaceScalarField rAUc
-    (
-        "rAUc",
-        mesh_.time().deltaT()/fvc::interpolate(rho)
-    );
-
-    if (pcorr_.needReference())
-    {
-        adjustPhi(phi, U, pcorr_);
-    }
-
-    while (piso.correctNonOrthogonal())
-    {
-        fvScalarMatrix pcorrEqn
-        (
-            fvm::laplacian(rAUc, pcorr_) == fvc::div(phi)
-        );
-
-        pcorrEqn.setReference(pRefCell, 0);
-        pcorrEqn.solve(mesh_.solver("pcorr"));
-
-        if (piso.finalNonOrthogonalIter())
-        {
-            const surfaceScalarField dPhi(pcorrEqn.flux());
-            phi -= dPhi;
-            U -= reconstruct_(dPhi);
-            U.correctBoundaryConditions();
-        }
-    }
-
-    // Continuity error after the re-projection
-    const volScalarField contErr(fvc::div(phi));
-    const scalar dt = mesh_.time().deltaTValue();
-    const scalar sumLocalContErr =
-        dt*mag(contErr)().weightedAverage(mesh_.V()).value();
-    const scalar globalContErr =
-        dt*contErr.weightedAverage(mesh_.V()).value();
-    cumulativeContErr_ += globalContErr;
-
-    Info<< "Rigid correction: time step continuity errors : sum local = "
-        << sumLocalContErr << ", global = " << globalContErr
-        << ", cumulative = " << cumulativeContErr_ << endl;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::rigidBodyProjection::rigidBodyProjection
@@ -277,11 +223,55 @@ void Foam::rigidBodyProjection::correct
 {
     // The flow step's flux, changed by the flux of the overwrite's change
     // (zero away from the blocks)
-    const volVectorField Uflow("Uflow", U);
-    overwrite(U, rho);
-    phi += fvc::flux(U - Uflow);
+    {
+        const volVectorField Uflow("Uflow", U);
+        overwrite(U, rho);
+        phi += fvc::flux(U - Uflow);
+    }
 
-    project(U, phi, rho, piso, pRefCell);
+    // Re-projection
+    const surfaceScalarField rAUc
+    (
+        "rAUc",
+        mesh_.time().deltaT()/fvc::interpolate(rho)
+    );
+
+    if (pcorr_.needReference())
+    {
+        adjustPhi(phi, U, pcorr_);
+    }
+
+    while (piso.correctNonOrthogonal())
+    {
+        fvScalarMatrix pcorrEqn
+        (
+            fvm::laplacian(rAUc, pcorr_) == fvc::div(phi)
+        );
+
+        pcorrEqn.setReference(pRefCell, 0);
+        pcorrEqn.solve(mesh_.solver("pcorr"));
+
+        if (piso.finalNonOrthogonalIter())
+        {
+            const surfaceScalarField dPhi(pcorrEqn.flux());
+            phi -= dPhi;
+            U -= reconstruct_(dPhi);
+            U.correctBoundaryConditions();
+        }
+    }
+
+    // Continuity error after the re-projection
+    const volScalarField contErr(fvc::div(phi));
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar sumLocalContErr =
+        dt*mag(contErr)().weightedAverage(mesh_.V()).value();
+    const scalar globalContErr =
+        dt*contErr.weightedAverage(mesh_.V()).value();
+    cumulativeContErr_ += globalContErr;
+
+    Info<< "Rigid correction: time step continuity errors : sum local = "
+        << sumLocalContErr << ", global = " << globalContErr
+        << ", cumulative = " << cumulativeContErr_ << endl;
 }
 
 

@@ -113,16 +113,6 @@ class rigidBodyProjection
         //- The rigid overwrite of U in the covered cells
         void overwrite(volVectorField& U, const volScalarField& rho);
 
-        //- Re-project phi and U with pcorr
-        void project
-        (
-            volVectorField& U,
-            surfaceScalarField& phi,
-            const volScalarField& rho,
-            pisoControl& piso,
-            const label pRefCell
-        );
-
 
 public:
 

@@ -114,27 +114,6 @@ Foam::scalar Foam::solidFraction::sample
         const cell& c = mesh_.cells()[celli];
         const point& cc = mesh_.cellCentres()[celli];
 
-        scalarField wq(nSub_*nSub_*nSub_);
-        {
-            scalar sumW = 0;
-            label q = 0;
-            for (label i = 0; i < nSub_; ++i)
-            {
-                const scalar u = (i + 0.5)/n;
-                for (label j = 0; j < nSub_; ++j)
-                {
-                    const scalar v = (j + 0.5)/n;
-                    for (label k = 0; k < nSub_; ++k)
-                    {
-                        wq[q] = sqr(u)*v;
-                        sumW += wq[q];
-                        ++q;
-                    }
-                }
-            }
-            wq /= sumW;
-        }
-
         for (const label fI : c)
         {
             const face& f = mesh_.faces()[fI];
@@ -153,25 +132,15 @@ Foam::scalar Foam::solidFraction::sample
                     continue;
                 }
 
-                label q = 0;
-                for (label i = 0; i < nSub_; ++i)
+                forAll(duffyWeights_, q)
                 {
-                    const scalar u = (i + 0.5)/n;
-                    for (label j = 0; j < nSub_; ++j)
-                    {
-                        const scalar v = (j + 0.5)/n;
-                        for (label k = 0; k < nSub_; ++k)
-                        {
-                            const scalar w = (k + 0.5)/n;
-                            add
-                            (
-                                a + u*(b - a) + u*v*(p2 - b)
-                              + u*v*w*(p3 - p2),
-                                V*wq[q]
-                            );
-                            ++q;
-                        }
-                    }
+                    const vector& n = duffyNodes_[q];
+                    add
+                    (
+                        a + n.x()*(b - a) + n.x()*n.y()*(p2 - b)
+                      + n.x()*n.y()*n.z()*(p3 - p2),
+                        V*duffyWeights_[q]
+                    );
                 }
             }
         }
@@ -218,6 +187,33 @@ Foam::solidFraction::solidFraction(const fvMesh& mesh, const label nSubSample)
     emptyDir_(0),
     twoD_(mesh.nGeometricD() == 2)
 {
+    // The Duffy midpoint rule on the unit cube (u, v, w), weights u^2 v
+    // normalised to 1: the nodes of the tetrahedra's sub-samples in 3D
+    const label nSub3 = nSub_*nSub_*nSub_;
+    duffyNodes_.setSize(nSub3);
+    duffyWeights_.setSize(nSub3);
+    {
+        const scalar n = nSub_;
+        scalar sumW = 0;
+        label q = 0;
+        for (label i = 0; i < nSub_; ++i)
+        {
+            const scalar u = (i + 0.5)/n;
+            for (label j = 0; j < nSub_; ++j)
+            {
+                const scalar v = (j + 0.5)/n;
+                for (label k = 0; k < nSub_; ++k)
+                {
+                    duffyNodes_[q] = vector(u, v, (k + 0.5)/n);
+                    duffyWeights_[q] = sqr(u)*v;
+                    sumW += duffyWeights_[q];
+                    ++q;
+                }
+            }
+        }
+        duffyWeights_ /= sumW;
+    }
+
     if (twoD_)
     {
         const Vector<label>& gD = mesh.geometricD();

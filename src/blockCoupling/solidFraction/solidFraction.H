@@ -95,6 +95,10 @@ class solidFraction
         //- True on a 2D (one cell thick) mesh
         bool twoD_;
 
+        //- 3D: nodes (u, v, w) and weights of the Duffy rule, nSubSample^3
+        List<vector> duffyNodes_;
+        scalarField duffyWeights_;
+
         //- Bounding box of each cell (from its points), built on demand
         mutable autoPtr<treeBoundBoxList> cellBbPtr_;
 
