@@ -301,7 +301,7 @@ def blockStateFiles(case):
 def blockKinematics(case):
     """The table of the function object blockKinematics of a case (or a
     blockKinematics.dat file), joined over the start times: Time block and
-    the dimensionless columns tStar xStar ... FcStar; header: nDim and the
+    the dimensionless columns tStar xStar ... Fcontact_zStar; header: nDim and the
     scales L, U, T, W; comments: the '# element' lines of the blocks it
     writes. The dimensional state is blockState(case)'s."""
     if os.path.isfile(case):

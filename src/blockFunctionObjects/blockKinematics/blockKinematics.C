@@ -76,16 +76,22 @@ void Foam::functionObjects::blockKinematics::writeFileHeader
     });
     if (nDim == 2)
     {
-        cols.append("wzStar");
+        cols.append("omega_zStar");
     }
     else
     {
-        cols.append(wordList({"wxStar", "wyStar", "wzStar"}));
+        cols.append
+        (
+            wordList({"omega_xStar", "omega_yStar", "omega_zStar"})
+        );
     }
     cols.append
     (
         wordList
-        ({"FhxStar", "FhyStar", "FhzStar", "FcxStar", "FcyStar", "FczStar"})
+        ({
+            "Fhydro_xStar", "Fhydro_yStar", "Fhydro_zStar",
+            "Fcontact_xStar", "Fcontact_yStar", "Fcontact_zStar"
+        })
     );
     for (const word& c : cols)
     {

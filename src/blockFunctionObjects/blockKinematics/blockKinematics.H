@@ -23,9 +23,13 @@ Description
     one row per block per call of write() (default: every time step) in
     postProcessing/<name>/<startTime>/blockKinematics.dat, columns
 
-      2D: Time block tStar xStar yStar zStar vxStar vyStar vzStar wzStar
-          FhxStar FhyStar FhzStar FcxStar FcyStar FczStar
-      3D: as 2D with wxStar wyStar wzStar in place of wzStar
+      2D: Time block tStar xStar yStar zStar vxStar vyStar vzStar
+          omega_zStar Fhydro_xStar Fhydro_yStar Fhydro_zStar
+          Fcontact_xStar Fcontact_yStar Fcontact_zStar
+      3D: as 2D with omega_xStar omega_yStar omega_zStar in place of
+          omega_zStar
+    (each the column of blockState.dat of the same name without Star, made
+    dimensionless)
 
     with the scales of blockScales written in the file header:
         t* = t/T,  x* = x/L,  v* = v/U,  w* = omega T,  F* = F/W

@@ -65,9 +65,9 @@ def dimensional(star, L, U, T, W):
         return base, 1 / L
     if base[0] == 'v':
         return base, 1 / U
-    if base[0] == 'w':
-        return 'omega_' + base[1], T
-    return {'Fh': 'Fhydro_', 'Fc': 'Fcontact_'}[base[:2]] + base[2], 1 / W
+    if base.startswith('omega_'):
+        return base, T
+    return base, 1 / W      # Fhydro_*, Fcontact_*
 
 
 def star_error(kin, state, L, U, T, W):

@@ -7,7 +7,7 @@ x (a principal axis, so omega is constant):
     th = 30 deg + omega t
 in blockSystem's table (blockState.dat); the blockKinematics header's scales
 use the sphere union's volume, W = (rho_p - rho_l) |g| 4 (4/3 pi r^3), and
-its Star columns (wxStar wyStar wzStar in 3D) are blockState.dat's values
+its Star columns (omega_xStar omega_yStar omega_zStar in 3D) are blockState.dat's values
 over the scales.  Then the tilt figure of tools/plotBlockSettling.py (3D
 tilt = 2 acos|qw|) must equal th.
 
@@ -36,7 +36,7 @@ hv = {k: float(v) for k, v in kin.header.items()
       if k in ('nDim', 'L', 'U', 'T', 'W')}
 
 check('header nDim', hv.get('nDim', 0), 3, 3)
-for k in ('wxStar', 'wyStar', 'wzStar'):
+for k in ('omega_xStar', 'omega_yStar', 'omega_zStar'):
     check('blockKinematics column %s present' % k, float(kin.has(k)), 1, 1)
 for k in ('qw', 'qx', 'qy', 'qz'):
     check('blockState.dat column %s present' % k, float(state.has(k)), 1, 1)
