@@ -195,11 +195,11 @@ def main(work, machine, dt0):
                 label='rho_s/rho_f = %g' % ratio)
         other = [r for r in runs if r['ratio'] == ratio and r['box'] == '20'
                  and r['dt'] != dt0]
-        for dt in sorted({r['dt'] for r in other}):
+        for j, dt in enumerate(sorted({r['dt'] for r in other})):
             rs = [r for r in other if r['dt'] == dt]
-            ax.plot([r['res'] for r in rs], [r['a'] for r in rs], 's--',
-                    color=c, mfc='none', alpha=0.7,
-                    label='  deltaT = %g s' % dt)
+            ax.plot([r['res'] for r in rs], [r['a'] for r in rs],
+                    'sv^D'[j % 4] + '--', color=c, mfc='none', alpha=0.7,
+                    ms=7, label='  deltaT = %g s' % dt)
     ax.set_xscale('log', basex=2) if matplotlib.__version__ < '3.3' \
         else ax.set_xscale('log', base=2)
     ress = sorted({r['res'] for r in runs})
@@ -209,7 +209,8 @@ def main(work, machine, dt0):
     ax.set_ylabel('a/a0 (slope of vy over steps 1-5)')
     ax.set_title('Disk released from rest, 20 d box, deltaT = %g s' % dt0,
                  fontsize=10)
-    ax.legend(fontsize=7, loc='lower right')
+    ax.set_ylim(top=1.08)
+    ax.legend(fontsize=6, loc='upper left', ncol=3)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig('addedMass.png', dpi=120)
