@@ -134,6 +134,21 @@ public:
             return fractions_[b];
         }
 
+        //- Call visit(c, phi_b,c, x_c) for every cell c block b covers on
+        //  this processor, with its covered fraction and the centroid of
+        //  its covered part
+        template<class Visitor>
+        void forEachCell(const label b, const Visitor& visit) const
+        {
+            const labelList& cells = cells_[b];
+            const scalarField& frac = fractions_[b];
+            const pointField& cents = centroids_[b];
+            forAll(cells, i)
+            {
+                visit(cells[i], frac[i], cents[i]);
+            }
+        }
+
         //- Centroids of the covered parts of block b's cells
         const pointField& centroids(const label b) const
         {

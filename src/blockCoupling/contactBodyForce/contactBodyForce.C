@@ -113,17 +113,17 @@ void Foam::contactBodyForce::update()
         const scalar ax = a & xb;
         const scalar rhob = motion_.density(b);
 
-        const labelList& cells = coverage_.cells(b);
-        const scalarField& frac = coverage_.fractions(b);
-        const pointField& cents = coverage_.centroids(b);
-        forAll(cells, i)
-        {
-            const label c = cells[i];
-            const scalar wc = rhob*frac[i];
-            rA[c] += wc*a;
-            rAx[c] += wc*ax;
-            fR[c] += wc*(dw ^ (cents[i] - xb));
-        }
+        coverage_.forEachCell
+        (
+            b,
+            [&](const label c, const scalar phi, const point& xc)
+            {
+                const scalar wc = rhob*phi;
+                rA[c] += wc*a;
+                rAx[c] += wc*ax;
+                fR[c] += wc*(dw ^ (xc - xb));
+            }
+        );
     }
 
     rhoSolidA_.correctBoundaryConditions();

@@ -45,17 +45,20 @@ void Foam::hydrodynamicForce::meanIncrement
     {
         const point xb = motion_.centre(b);
         const scalar rhob = motion_.density(b);
-        const labelList& cells = coverage_.cells(b);
-        const scalarField& frac = coverage_.fractions(b);
-        const pointField& cents = coverage_.centroids(b);
-
-        forAll(cells, i)
-        {
-            const label c = cells[i];
-            const scalar wc = rhob*frac[i]*V[c];
-            const vector r = motion_.inPlane(cents[i] - xb);
-            m.add(b, wc, r, U[c] - motion_.velocityAt(b, cents[i]));
-        }
+        coverage_.forEachCell
+        (
+            b,
+            [&](const label c, const scalar phi, const point& xc)
+            {
+                m.add
+                (
+                    b,
+                    rhob*phi*V[c],
+                    motion_.inPlane(xc - xb),
+                    U[c] - motion_.velocityAt(b, xc)
+                );
+            }
+        );
     }
     m.reduce();
 

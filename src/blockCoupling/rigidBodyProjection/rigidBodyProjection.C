@@ -51,17 +51,22 @@ void Foam::rigidBodyProjection::carryLiquid
     for (label b = 0; b < nB; ++b)
     {
         const point xb = motion_.centre(b);
-        const labelList& cells = coverage_.cells(b);
-        const scalarField& frac = coverage_.fractions(b);
-        forAll(cells, i)
-        {
-            const label c = cells[i];
-            const scalar E =
-                max(rhoc[c] - rhoS[c], scalar(0))*V[c]
-               *frac[i]/max(coveredSum[c], VSMALL);
-            const vector r = motion_.inPlane(liquidCentroid[c] - xb);
-            m.add(b, E, r, U[c] - motion_.velocityAt(b, liquidCentroid[c]));
-        }
+        coverage_.forEachCell
+        (
+            b,
+            [&](const label c, const scalar phi, const point&)
+            {
+                const scalar E =
+                    max(rhoc[c] - rhoS[c], scalar(0))*V[c]
+                   *phi/max(coveredSum[c], VSMALL);
+                const point& xl = liquidCentroid[c];
+                m.add
+                (
+                    b, E, motion_.inPlane(xl - xb),
+                    U[c] - motion_.velocityAt(b, xl)
+                );
+            }
+        );
     }
     m.reduce();
 
@@ -105,19 +110,19 @@ void Foam::rigidBodyProjection::overwrite
     DynamicList<label> touched;
     for (label b = 0; b < nB; ++b)
     {
-        const labelList& cells = coverage_.cells(b);
-        const scalarField& frac = coverage_.fractions(b);
-        const pointField& cents = coverage_.centroids(b);
-        forAll(cells, i)
-        {
-            const label c = cells[i];
-            if (coveredSum[c] == 0)
+        coverage_.forEachCell
+        (
+            b,
+            [&](const label c, const scalar phi, const point& xc)
             {
-                touched.append(c);
+                if (coveredSum[c] == 0)
+                {
+                    touched.append(c);
+                }
+                coveredSum[c] += phi;
+                liquidCentroid[c] += phi*xc;
             }
-            coveredSum[c] += frac[i];
-            liquidCentroid[c] += frac[i]*cents[i];
-        }
+        );
     }
 
     // Centroid of the liquid part: C = alpha x_solid + (1 - alpha) x_l
@@ -143,17 +148,16 @@ void Foam::rigidBodyProjection::overwrite
     for (label b = 0; b < nB; ++b)
     {
         const scalar rhob = motion_.density(b);
-        const labelList& cells = coverage_.cells(b);
-        const scalarField& frac = coverage_.fractions(b);
-        const pointField& cents = coverage_.centroids(b);
-        forAll(cells, i)
-        {
-            const label c = cells[i];
-            const vector ub = motion_.velocityAt(b, cents[i]);
-            uLiquid[c] += frac[i]*motion_.velocityAt(b, liquidCentroid[c]);
-            rhoSum[c] += rhob*frac[i];
-            rhoUSum[c] += rhob*frac[i]*ub;
-        }
+        coverage_.forEachCell
+        (
+            b,
+            [&](const label c, const scalar phi, const point& xc)
+            {
+                uLiquid[c] += phi*motion_.velocityAt(b, liquidCentroid[c]);
+                rhoSum[c] += rhob*phi;
+                rhoUSum[c] += rhob*phi*motion_.velocityAt(b, xc);
+            }
+        );
     }
 
     const scalarField& rhoc = rho.primitiveField();
