@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
   blockSettling: unit tests of the clumpDEM contact laws
   Copyright (C) 2026 the blockSettling authors; GPL-3.0-or-later, see LICENSE
-  Chung & Ooi (2011) tests 1-5 (method.md section 7), the no-tension
+  Chung & Ooi (2011) tests 1-5 (docs/method.md section 7), the no-tension
   restitution, friction on an incline.
 \*---------------------------------------------------------------------------*/
 

@@ -16,7 +16,7 @@ Usage: terminalVelocity.py CASE d rhoRatio g [ref] [t0 t1]
     rhoRatio    rho_s/rho_f
     g           |g| [m/s2]
     ref         reference terminal velocity / u_ref (default 0.570,
-                Koblitz et al. 2017 as digitised, method.md section 7)
+                Koblitz et al. 2017 as digitised, docs/method.md section 7)
     t0 t1       averaging window in t/t_ref (default 20 25)
 
 u_ref = sqrt(pi d/2 (rho_s/rho_f - 1) g), t_ref = d/u_ref.

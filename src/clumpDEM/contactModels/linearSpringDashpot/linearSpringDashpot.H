@@ -10,7 +10,7 @@ Description
         Ft = -kt xi - ct vt,  |Ft| <= mu Fn (slider, spring truncated)
 
     kn from Hertz at the reference impact velocity V (settings), matching
-    Hertz's maximum overlap (method.md section 5):
+    Hertz's maximum overlap (docs/method.md section 5):
         kn = (16/15) sqrt(R*) E* (15 m* V^2 / (16 sqrt(R*) E*))^(1/5)
     kt = 4 kn G* / E* (Mindlin's tangential/normal stiffness ratio; for equal
     materials 2(1 - nu)/(2 - nu)),

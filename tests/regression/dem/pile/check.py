@@ -16,7 +16,7 @@ PASS/FAIL lines that name the quantity, its value and the allowed range.
     check.py lShape   case
     check.py listedWalls case
 
-The analytic values (method.md section 5), for a contact of an element of
+The analytic values (docs/method.md section 5), for a contact of an element of
 radius R with a rigid wall (R* = R, m* = m, E* = scale E/(1 - nu^2)):
   Hertz:  delta_max = (15 m V^2 / (16 E* sqrt(R)))^(2/5),
           t_c = 2.87 (m^2/(R E*^2 V))^(1/5)
@@ -175,7 +175,7 @@ def checkImpact(case, R, V, rho, E, nu, scale, e, law, nDim, depth):
 
 def checkOblique(case, R, vn, vt, mu, e, nDim):
     """Oblique impact on the floor y = 0 that slides throughout (Chung & Ooi
-    2011 test 4; method.md section 7): the friction impulse mu (1 + e) m vn
+    2011 test 4; docs/method.md section 7): the friction impulse mu (1 + e) m vn
     gives vt' = vt - mu (1 + e) vn and the spin
     omega' = -mu (1 + e) vn R m / I, I = 2/5 m R^2 (sphere), 1/2 m R^2 (disc)"""
     t, x, v, w, _ = columns(table(case)[0], nDim)
