@@ -67,6 +67,14 @@ Usage
     solenoidal, at the cost of one pressure-like solve each (a user's choice
     of accuracy against time; docs/validation.md has the measurements).
 
+    Why each choice is a user's: nSubSample trades the solid fraction's
+    accuracy (error of order h/nSubSample at the surface) against the cost
+    of covering the moving blocks' cells; maxBlockCourant the time-step
+    error of the coupling (first order in it) against the number of steps;
+    contactBodyForce is on for every physical case and off only to see what
+    it does (a block resting on the bed then drives spurious currents);
+    muSolid 0 is the paper's value, for comparison with it.
+
 SourceFiles
     blockCoupling.C
 
