@@ -73,7 +73,24 @@ void Foam::rigidBodyProjection::carryLiquid
     for (label b = 0; b < nB; ++b)
     {
         const clumpDEM::world::block& B = w.blockAt(b);
-        if (B.fixed || B.asleep || B.mass <= 0 || m.mass[b] <= VSMALL)
+        if (B.mass <= 0 || m.mass[b] <= VSMALL)
+        {
+            continue;
+        }
+
+        if (B.fixed && !B.held())
+        {
+            // A fixed block does not move: the momentum its cells' liquid
+            // gives up to come to rest is part of the force the body
+            // takes, added to the reported hydrodynamic force and torque
+            vector F = m.momentum[b]/mesh_.time().deltaTValue();
+            vector T = m.angular[b]/mesh_.time().deltaTValue();
+            motion_.planar(F, T);
+            w.setExternal(b, B.fExt + toDEM(F), B.tExt + toDEM(T));
+            continue;
+        }
+
+        if (B.fixed || B.asleep)
         {
             continue;
         }

@@ -29,6 +29,11 @@ Description
     of a block's edge it is on average where the geometry is. The liquid is
     not carried at the first step of a run: the blocks keep the velocities
     given in blockProperties and the liquid of their cells takes them.
+    A fixed block (not one held for a staged release) does not move: the
+    momentum Q, K that its cells' liquid gives up is added, over dt, to its
+    reported hydrodynamic force and torque (the force on a body held in a
+    flow is the rate of the momentum it takes from its solid and its
+    liquid cells).
 
     Re-projection (pcorr), with the flow step's flux changed only on the
     faces of the overwritten cells:
