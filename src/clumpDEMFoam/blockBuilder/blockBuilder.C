@@ -61,7 +61,7 @@ Foam::blockBuilder::blockBuilder
     midPlaneZ_(midPlaneZ),
     overlapTolerance_
     (
-        dict.subDict("dem").getOrDefault<scalar>
+        requiredDict(dict, "dem").getOrDefault<scalar>
         (
             "overlapTolerance",
             clumpDEM::settings().overlapTolerance
@@ -80,7 +80,7 @@ clumpDEM::settings Foam::blockBuilder::readSettings
     const vector& g
 )
 {
-    const dictionary& d = dict.subDict("dem");
+    const dictionary& d = requiredDict(dict, "dem");
 
     clumpDEM::settings s;
     s.nDim = nDim;
@@ -139,7 +139,7 @@ clumpDEM::settings Foam::blockBuilder::readSettings
 std::vector<clumpDEM::wall> Foam::blockBuilder::readWalls() const
 {
     std::vector<clumpDEM::wall> walls;
-    const dictionary* wallsDict = dict_.findDict("walls");
+    const dictionary* wallsDict = optionalDict(dict_, "walls");
     if (!wallsDict)
     {
         return walls;
@@ -178,10 +178,10 @@ std::vector<clumpDEM::wall> Foam::blockBuilder::readWalls() const
 
 void Foam::blockBuilder::addMaterials(clumpDEM::world& w)
 {
-    const dictionary& mats = dict_.subDict("materials");
+    const dictionary& mats = requiredDict(dict_, "materials");
     for (const entry& e : mats)
     {
-        const dictionary& d = mats.subDict(e.keyword());
+        const dictionary& d = requiredDict(mats, e.keyword());
         clumpDEM::material m;
         m.name = e.keyword();
         m.density = d.get<scalar>("density");
@@ -221,7 +221,7 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
         if (list.empty())
         {
             FatalIOErrorInFunction(d)
-                << "shape " << name.c_str() << " has no elements"
+                << "shape " << name.c_str() << ": the elements list is empty"
                 << exit(FatalIOError);
         }
         std::vector<clumpDEM::element> elements;
@@ -230,7 +230,8 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
             if (nDim_ == 2 && e[2] != 0)
             {
                 FatalIOErrorInFunction(d)
-                    << "shape " << name.c_str() << ": element (" << e[0] << ' '
+                    << "shape " << name.c_str() << ", elements: ("
+                    << e[0] << ' '
                     << e[1] << ' ' << e[2] << ' ' << e[3] << ") has z offset "
                     << e[2] << " in a 2D case (must be 0)"
                     << exit(FatalIOError);
@@ -242,13 +243,13 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
         }
         return callDEM
         (
-            d, "shape " + name,
+            d, "shape " + name + ", elements",
             [&]{ return clumpDEM::shape(name, elements, nDim_, depth_); }
         );
     }
 
     // A named kind of the core's table (clumpDEM::shape::kinds());
-    // spacing <= 0 (default): 2 radius
+    // spacing: if given > 0; default (0 to the core): 2 radius
     const clumpDEM::shapeKind* kind = clumpDEM::shape::findKind(type);
     if (!kind)
     {
@@ -259,7 +260,7 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
     }
 
     const scalar radius = d.get<scalar>("radius");
-    const scalar spacing = d.getOrDefault<scalar>("spacing", 0);
+    const scalar spacing = d.found("spacing") ? positiveEntry(d, "spacing") : 0;
     label nElements = 0;
     if (kind->counted)
     {
@@ -288,10 +289,10 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
 
 void Foam::blockBuilder::addShapes(clumpDEM::world& w)
 {
-    const dictionary& shapesDict = dict_.subDict("shapes");
+    const dictionary& shapesDict = requiredDict(dict_, "shapes");
     for (const entry& e : shapesDict)
     {
-        const dictionary& d = shapesDict.subDict(e.keyword());
+        const dictionary& d = requiredDict(shapesDict, e.keyword());
         shapeList_.push_back(readShape(d));
         const clumpDEM::shape& s = shapeList_.back();
         shapeIndex_.insert
@@ -472,7 +473,12 @@ void Foam::blockBuilder::addBlocks
     {
         return;
     }
-    const List<dictionary> blocks(dict_.get<List<dictionary>>("blocks"));
+    List<dictionary> blocks(dict_.get<List<dictionary>>("blocks"));
+    forAll(blocks, bi)
+    {
+        // Errors of an entry name the block: <file>.blocks[bi]
+        blocks[bi].name() = dict_.name() + ".blocks[" + Foam::name(bi) + "]";
+    }
 
     // Read and check all entries first, then place the blocks
     struct blockEntry
@@ -566,7 +572,7 @@ void Foam::blockBuilder::generate
     const polyMesh* mesh
 )
 {
-    const dictionary* generateDict = dict_.findDict("generate");
+    const dictionary* generateDict = optionalDict(dict_, "generate");
     if (!generateDict)
     {
         return;
@@ -598,6 +604,12 @@ void Foam::blockBuilder::generate
     }
     else
     {
+        if (!d.found("shape"))
+        {
+            FatalIOErrorInFunction(d)
+                << "generate: neither shape (one shape) nor shapes (a list"
+                << " of shapes) is given" << exit(FatalIOError);
+        }
         shapeIndices = labelList(1, lookupIndex(d, "shape", shapeIndex_));
     }
     const label materialI = lookupIndex(d, "material", materialIndex_);
@@ -788,7 +800,9 @@ void Foam::blockBuilder::build
 
     // Walls: the mesh's (optional material: meshWalls.material), then the
     // listed planes
-    const dictionary& meshWallsDict = dict_.subOrEmptyDict("meshWalls");
+    const dictionary* meshWallsPtr = optionalDict(dict_, "meshWalls");
+    const dictionary& meshWallsDict =
+        meshWallsPtr ? *meshWallsPtr : dictionary::null;
     const label meshWallMaterial =
     (
         meshWallsDict.found("material")

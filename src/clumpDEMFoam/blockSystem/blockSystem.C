@@ -19,6 +19,30 @@ namespace Foam
 }
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+// blockProperties vtk/circleSegments: 0 (no rim polygons) or at least 3
+label readCircleSegments(const dictionary& dict)
+{
+    const dictionary* vtk = optionalDict(dict, "vtk");
+    const label n = vtk ? vtk->getOrDefault<label>("circleSegments", 24) : 24;
+    if (n != 0 && n < 3)
+    {
+        FatalIOErrorInFunction(*vtk)
+            << "entry circleSegments = " << n << " must be 0 (no rim"
+            << " polygons) or at least 3" << exit(FatalIOError);
+    }
+    return n;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 Foam::vector Foam::blockSystem::readGravity() const
@@ -185,7 +209,7 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
     (
         mesh.time().globalPath()/"VTK"/"blocks",
         mesh.time().value(),
-        dict_.subOrEmptyDict("vtk").getOrDefault<label>("circleSegments", 24)
+        readCircleSegments(dict_)
     ),
     tableIndex_(-1),
     vtkIndex_(-1)
@@ -200,12 +224,18 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
     );
     const std::vector<clumpDEM::wall> meshWallList
     (
-        meshWalls::planes(mesh_, dict_.subOrEmptyDict("meshWalls"))
+        meshWalls::planes
+        (
+            mesh_,
+            optionalDict(dict_, "meshWalls")
+          ? *optionalDict(dict_, "meshWalls")
+          : dictionary::null
+        )
     );
 
     world_ = callDEM
     (
-        dict_.subDict("dem"), "DEM settings",
+        requiredDict(dict_, "dem"), "DEM settings",
         [&]{ return std::unique_ptr<clumpDEM::world>(new clumpDEM::world(s)); }
     );
 

@@ -6,13 +6,17 @@ Description
     Small tools of the OpenFOAM layer: conversions between OpenFOAM's vector
     and clumpDEM's Eigen vector, and callDEM(), which calls the core and
     turns its clumpDEM::inputError into a FatalIOError on a dictionary (so
-    the message names the file and the entry).
+    the message names the file and the entry), and requiredDict() /
+    optionalDict(), which find a sub-dictionary and stop with a FatalIOError
+    naming the entry when it is missing (required) or is not a dictionary.
 
 Usage
     \verbatim
     const clumpDEM::vector x = toDEM(dict.get<vector>("position"));
     const label m = callDEM(dict, "material " + name,
                             [&]{ return w.addMaterial(mat); });
+    const dictionary& dem = requiredDict(dict, "dem");
+    const dictionary* gen = optionalDict(dict, "generate");   // or nullptr
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -40,6 +44,35 @@ inline clumpDEM::vector toDEM(const vector& v)
 inline vector toFoam(const clumpDEM::vector& v)
 {
     return vector(v.x(), v.y(), v.z());
+}
+
+//- The sub-dictionary key of d, or nullptr when d has no entry key;
+//- a FatalIOError naming the entry when it is not a dictionary
+inline const dictionary* optionalDict(const dictionary& d, const word& key)
+{
+    const entry* e = d.findEntry(key, keyType::LITERAL);
+    if (e && !e->isDict())
+    {
+        FatalIOErrorInFunction(d)
+            << "entry " << key << " (line " << e->startLineNumber()
+            << ") must be a dictionary { ... }, not a value"
+            << exit(FatalIOError);
+    }
+    return e ? &e->dict() : nullptr;
+}
+
+//- The sub-dictionary key of d; a FatalIOError naming the entry when it is
+//- missing or not a dictionary
+inline const dictionary& requiredDict(const dictionary& d, const word& key)
+{
+    const dictionary* sub = optionalDict(d, key);
+    if (!sub)
+    {
+        FatalIOErrorInFunction(d)
+            << "entry " << key << " not found: a dictionary " << key
+            << " { ... } is needed" << exit(FatalIOError);
+    }
+    return *sub;
 }
 
 //- Call f(); a clumpDEM::inputError becomes a FatalIOError on d,
