@@ -367,6 +367,10 @@ public:
     int lastSubSteps() const { return lastSubSteps_; }
     double time() const { return time_; }
 
+    //- The clock at the start of a run that does not restore a state (the
+    //  flow's start time; release times are on this clock)
+    void setTime(double t) { time_ = t; }
+
     //- Where warnings go (default: std::cerr)
     void setWarningHandler(std::function<void(const std::string&)> f)
     {

@@ -9,6 +9,7 @@ Description
 
 #include "world.H"
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <istream>
 #include <ostream>
@@ -49,7 +50,7 @@ namespace
             const std::string w = word();
             char* end = nullptr;
             const double v = std::strtod(w.c_str(), &end);
-            if (end == w.c_str() || *end != '\0')
+            if (end == w.c_str() || *end != '\0' || !std::isfinite(v))
             {
                 throw clumpDEM::inputError("state: bad number " + w);
             }

@@ -221,7 +221,7 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
         if (list.empty())
         {
             FatalIOErrorInFunction(d)
-                << "shape " << name.c_str() << ": the elements list is empty"
+                << "shape " << name.c_str() << " has no elements (entry elements is empty)"
                 << exit(FatalIOError);
         }
         std::vector<clumpDEM::element> elements;

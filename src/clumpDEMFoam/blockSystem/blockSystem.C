@@ -143,6 +143,28 @@ bool Foam::blockSystem::readState()
     Pstream::scatter(found);
     if (!found)
     {
+        // A time written by this solver has its blocks' state beside its
+        // fields: without it the blocks would restart from blockProperties
+        // under a flow that has moved on, and overwrite the later times
+        const fileName timeDir(mesh_.time().path()/mesh_.time().timeName());
+        bool written = false;
+        if (Pstream::master())
+        {
+            written =
+                isFile(timeDir/"alpha.solid") && isFile(timeDir/"uniform"/"time");
+        }
+        Pstream::scatter(written);
+        if (written)
+        {
+            FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, path)
+                << "the blocks' state of time " << mesh_.time().timeName()
+                << " is missing: " << path << " is not there, but the time"
+                << " was written by blockSettlingFoam (alpha.solid and"
+                << " uniform/time are). Restart from a time that has its"
+                << " uniform/blockState; to start the blocks from "
+                << dict_.name() << " under these fields, remove this time's"
+                << " alpha.solid" << exit(FatalIOError);
+        }
         return false;
     }
     Pstream::scatter(text);
@@ -154,16 +176,25 @@ bool Foam::blockSystem::readState()
     }
     catch (const std::exception& e)
     {
-        FatalErrorInFunction
+        FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, path)
             << "cannot restore the blocks from " << path << ": " << e.what()
-            << exit(FatalError);
+            << " (a file cut short or changed: restart from an earlier"
+            << " time; nothing has been written)" << exit(FatalIOError);
     }
     if (world_->nBlocks() != label(blockNames_.size()))
     {
-        FatalErrorInFunction
+        FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, path)
             << path << " holds " << world_->nBlocks() << " blocks but "
             << dict_.name() << " defines " << blockNames_.size()
-            << exit(FatalError);
+            << exit(FatalIOError);
+    }
+    const scalar t = mesh_.time().value();
+    if (mag(world_->time() - t) > 1e-9*max(mag(t), mesh_.time().deltaTValue()))
+    {
+        FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, path)
+            << "the state in " << path << " is of time " << world_->time()
+            << ", the run starts at " << t << " (a state copied from another"
+            << " time?)" << exit(FatalIOError);
     }
     return true;
 }
@@ -260,6 +291,11 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
 
     restarted_ = readState();
     const bool restarted = restarted_;
+    if (!restarted)
+    {
+        // Release times are times of the run
+        world_->setTime(mesh_.time().value());
+    }
 
     Info<< "blockSystem: " << world_->nBlocks() << " blocks, "
         << (nDim_ == 2 ? "2D (depth " : "3D") ;

@@ -39,14 +39,27 @@ bool Foam::blockSystem::writeObject
 
     if (Pstream::master())
     {
+        // Written beside and then renamed over the state, so that a write
+        // cut short (a full disk) never leaves a truncated blockState
         const fileName path(statePath(runTime.timeName()));
+        const fileName part(path + ".part");
         mkDir(path.path());
-        std::ofstream os(path);
-        world_->write(os);
-        if (!os.good())
+        {
+            std::ofstream os(part);
+            world_->write(os);
+            os.flush();
+            if (!os.good())
+            {
+                FatalErrorInFunction
+                    << "cannot write " << part << " (disk full?); "
+                    << path << " is left as it was" << exit(FatalError);
+            }
+        }
+        if (!Foam::mv(part, path))
         {
             FatalErrorInFunction
-                << "cannot write " << path << exit(FatalError);
+                << "cannot rename " << part << " to " << path
+                << exit(FatalError);
         }
     }
 
