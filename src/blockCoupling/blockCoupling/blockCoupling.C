@@ -14,48 +14,6 @@ namespace Foam
 }
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-// A warning when the mesh has internal faces whose normal is not along x, y
-// or z: on unstructured meshes (gmsh triangles or recombined quadrilaterals)
-// the pressure-velocity step amplifies round-off and a liquid at rest
-// diverges within the first steps (docs/validation.md, "Meshes other than
-// uniform hexahedra"); hexahedral meshes, uniform or graded, are not
-// affected
-void warnObliqueFaces(const Foam::fvMesh& mesh)
-{
-    using namespace Foam;
-    const vectorField& Sf = mesh.Sf().primitiveField();
-    const scalarField& magSf = mesh.magSf().primitiveField();
-    label nOblique = 0;
-    forAll(Sf, facei)
-    {
-        if (cmptMax(cmptMag(Sf[facei]))/magSf[facei] < 1 - 1e-6)
-        {
-            ++nOblique;
-        }
-    }
-    const label nFaces = returnReduce(Sf.size(), sumOp<label>());
-    reduce(nOblique, sumOp<label>());
-    if (nOblique)
-    {
-        WarningInFunction
-            << nOblique << " of the mesh's " << nFaces << " internal faces"
-            << " are oblique (their normal is not along x, y or z). On"
-            << " unstructured meshes this version's pressure-velocity step"
-            << " can amplify round-off until the run stops (measured on gmsh"
-            << " meshes: docs/validation.md, \"Meshes other than uniform"
-            << " hexahedra\"); hexahedral meshes with faces normal to the"
-            << " axes are not affected" << nl << endl;
-    }
-}
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 Foam::label Foam::blockCoupling::readLabel
@@ -296,8 +254,6 @@ Foam::blockCoupling::blockCoupling
         << rigidityForce_.nPasses() << " flow passes per step"
         << " (rigidityRelaxation " << rigidityForce_.relaxation() << ")"
         << nl << endl;
-
-    warnObliqueFaces(mesh);
 }
 
 
