@@ -47,7 +47,7 @@ import sceneCase  # noqa: E402
 G = 9.81
 
 
-def shape_offsets(kind, n, s, three_d):
+def shape_offsets(kind, n, s):
     """Element centres of a symmetric shape (centroid at 0), spacing s."""
     if kind in ('disc', 'sphere'):
         c = [(0, 0, 0)]
@@ -108,7 +108,7 @@ class Scene:
         for k in rng.sample(kinds, rng.randint(1, min(3, len(kinds)))):
             n = rng.randint(2, 4 if td else 5)
             s = r * rng.uniform(1.0, 2.0)
-            off = shape_offsets(k, n, s, td)
+            off = shape_offsets(k, n, s)
             name = k
             shapes[name] = {'type': 'elements', 'elements': '(' + ' '.join(
                 '(%.10g %.10g %.10g %.10g)' % (o[0], o[1], o[2], r)

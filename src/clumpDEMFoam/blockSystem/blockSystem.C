@@ -253,14 +253,12 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
     (
         blockBuilder::readSettings(dict_, nDim_, depth_, g)
     );
+    const dictionary* meshWallsDict = optionalDict(dict_, "meshWalls");
     const std::vector<clumpDEM::wall> meshWallList
     (
         meshWalls::planes
         (
-            mesh_,
-            optionalDict(dict_, "meshWalls")
-          ? *optionalDict(dict_, "meshWalls")
-          : dictionary::null
+            mesh_, meshWallsDict ? *meshWallsDict : dictionary::null
         )
     );
 

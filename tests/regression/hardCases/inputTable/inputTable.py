@@ -233,11 +233,6 @@ def spec(path, base):
     return None
 
 
-# In the 2D base the first generated shape pair overlaps nothing, and a
-# missing entry that is "required" only in some configurations is noted
-# here: shapes of a named kind need no 'elements', 'plate' needs nElements.
-# Missing 'blocks' and 'generate' each leave the other: both run.
-
 # --------------------------------------------------------------- changes --
 
 def leaves(d, path):
