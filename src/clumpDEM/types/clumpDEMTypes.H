@@ -24,6 +24,7 @@ Usage
 #include <Eigen/Geometry>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace clumpDEM
 {
@@ -54,12 +55,20 @@ struct element
 //- Planar wall: point on the plane and the unit normal INTO the domain.
 //  materialI < 0 (default): a rigid wall (infinite modulus) that takes the
 //  element's own friction and restitution; >= 0: a world material index.
+//  polygon empty (default): the infinite plane.  Otherwise a face of a
+//  surface (a mesh face of a curved or non-convex wall patch): the planar
+//  polygon of these vertices (star-shaped about point, the face centre;
+//  in 2D the segment between its extreme points in the plane); surface
+//  names the faces that form one body (contacts with them are grouped
+//  like those with one wall).
 struct wall
 {
     std::string name;
     vector point;
     vector normal;
     int materialI = -1;
+    std::vector<vector> polygon{};
+    std::string surface{};
 };
 
 } // End namespace clumpDEM

@@ -104,7 +104,34 @@ void clumpDEM::world::addWall(const wall& w)
     wall wn = w;
     wn.normal /= nn;
     if (settings_.nDim == 2) wn.normal.z() = 0;
+    const int wi = int(walls_.size());
+    int group = wi, face = -1;
+    if (!wn.polygon.empty())
+    {
+        for (const vector& p : wn.polygon)
+        {
+            if (!p.allFinite())
+            {
+                throw inputError("wall " + w.name + ": vertex " + str(p) + " is not finite");
+            }
+        }
+        faces_.push_back(wallFace(wn, settings_.nDim));
+        faceWall_.push_back(wi);
+        face = int(faces_.size()) - 1;
+        for (int k = 0; k < wi && !wn.surface.empty(); ++k)
+        {
+            if (wallFace_[k] >= 0 && walls_[k].surface == wn.surface)
+            {
+                group = wallGroup_[k];
+                break;
+            }
+        }
+        faceGridReach_ = -1;
+    }
     walls_.push_back(wn);
+    wallFace_.push_back(face);
+    wallGroup_.push_back(group);
+    rebuild_ = true;
     updatePairs();
 }
 
@@ -324,9 +351,23 @@ void clumpDEM::world::check() const
     {
         const int b = elementBlock_[i];
         const vector p = elementCentre(b, i - blockStart_[b]);
-        for (const wall& w : walls_)
+        for (int wi = 0; wi < int(walls_.size()); ++wi)
         {
-            const double d = (p - w.point).dot(w.normal);
+            const wall& w = walls_[wi];
+            double d = (p - w.point).dot(w.normal);
+            if (wallFace_[wi] >= 0)
+            {
+                // A face: the distance to its closest point (an element far
+                // behind its plane is on the other side of a non-convex
+                // surface, not in contact)
+                const wallFace& f = faces_[wallFace_[wi]];
+                const wallFace::point c = f.closest(p);
+                if (f.height(p) < -elementRadius_[i] || (!c.inside && f.height(p) <= 0))
+                {
+                    continue;
+                }
+                d = c.inside ? f.height(p) : (p - c.x).norm();
+            }
             if (d < 0 || elementRadius_[i] - d > tol*elementRadius_[i])
             {
                 throw inputError
@@ -335,7 +376,8 @@ void clumpDEM::world::check() const
                   + std::to_string(i - blockStart_[b]) + " (centre " + str(p)
                   + ", radius " + std::to_string(elementRadius_[i])
                   + ") is outside wall " + w.name + " (distance "
-                  + std::to_string(d) + " from the plane)"
+                  + std::to_string(d)
+                  + (wallFace_[wi] >= 0 ? " from the face)" : " from the plane)")
                 );
             }
         }

@@ -87,6 +87,7 @@ Usage
 #include "contactModel.H"
 #include "cellList.H"
 #include "lubrication.H"
+#include "wallFace.H"
 #include <functional>
 #include <iosfwd>
 #include <memory>
@@ -140,6 +141,12 @@ private:
     std::vector<material> materials_;
     std::vector<shape> shapes_;
     std::vector<wall> walls_;
+    //- Per wall: its face (index into faces_) or -1 (an infinite plane),
+    //  and its group: the first wall of its surface (contacts with the
+    //  faces of one surface are grouped as with one body)
+    std::vector<int> wallFace_, wallGroup_;
+    std::vector<wallFace> faces_;
+    std::vector<int> faceWall_;              // per face: its wall
     std::vector<block> blocks_;
     std::vector<materialPair> pairs_;      // nMat x nMat
     std::vector<materialPair> wallPairs_;  // nMat x (nWalls)
@@ -185,6 +192,9 @@ private:
                                     // starts: ri + rj + margin (wall: reachI)
         bool active;                // in contact at the last evaluation
         contact c;
+        // Wall faces (evaluateFaces): the overlap of a contact taken (<= 0:
+        // a gap), -1e300: not taken (its point is that of another face)
+        double faceDelta;
         // This evaluation (active only): normal (i to j), contact point,
         // the pair group (contactGroups_)
         vector n, p;
@@ -235,6 +245,24 @@ private:
 
     void gatherActive();
     void buildNeighbours();
+
+    // The wall faces binned into a uniform grid of cells of at least the
+    // reach of an element (largest radius + margin + skin): an element
+    // finds the faces near it in its own cell
+    double faceGridReach_ = -1;
+    vector faceGridOrigin_ = vector::Zero();
+    double faceGridCell_ = 1;
+    int faceGridN_[3] = {1, 1, 1};
+    std::vector<int> faceGridStart_, faceGridItems_;
+    void buildFaceGrid(double reach);
+    //- Faces near point p (their grid cell), empty if none
+    void facesNear(const vector& p, const int*& begin, const int*& end) const;
+
+    //- The contacts of each element with the wall faces near it (header of
+    //  wallFace): overlap, normal (faceDelta, n) of every face-wall
+    //  neighbour; a contact that ends on one face of a surface while one
+    //  starts on another hands its history over
+    void evaluateFaces();
 
     cellList cells_;
 

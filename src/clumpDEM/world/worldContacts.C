@@ -71,7 +71,7 @@ void clumpDEM::world::setLubrication
 
 int clumpDEM::world::groupOf(const neighbour& e)
 {
-    int lo = e.blockI, hi = e.blockJ >= 0 ? e.blockJ : e.j;
+    int lo = e.blockI, hi = e.blockJ >= 0 ? e.blockJ : -1 - wallGroup_[-1 - e.j];
     if (hi >= 0 && hi < lo) std::swap(lo, hi);
     // The contacts of a pair of bodies mostly follow each other in the list
     if (!contactGroups_.empty())
@@ -198,10 +198,11 @@ void clumpDEM::world::buildNeighbours()
     const int nx = cells_.nx(), ny = cells_.ny(), nzc = cells_.nz();
     auto add = [this](int i, int j, int bi, int bj, double ri, double rs)
     {
-        neighbour e{i, j, bi, bj, ri, rs, false, contact()};
+        neighbour e{i, j, bi, bj, ri, rs, false, contact(), 0, vector::Zero(), vector::Zero(), -1};
         e.active = carried(i, j, e.c);
         neighbours_.push_back(e);
     };
+    if (!faces_.empty()) buildFaceGrid(maxRadius_ + m + skin);
 
     for (int a = 0; a < nEl; ++a)
     {
@@ -216,10 +217,28 @@ void clumpDEM::world::buildNeighbours()
             for (int w = 0; w < nw; ++w)
             {
                 const wall& wl = walls_[w];
-                if ((pi - wl.point).dot(wl.normal) < ri + m + skin)
+                if (wallFace_[w] < 0 && (pi - wl.point).dot(wl.normal) < ri + m + skin)
                 {
                     add(i, -1 - w, bi, -1, ri + m, ri + m);
                 }
+            }
+            // The faces near it, in the order of the faces
+            const int* f0;
+            const int* f1;
+            facesNear(pi, f0, f1);
+            const double reach = ri + m + skin;
+            for (const int* f = f0; f != f1; ++f)
+            {
+                const wallFace& fc = faces_[*f];
+                const double h = fc.height(pi);
+                if (h < -reach || h > reach) continue;
+                if ((fc.closest(pi).x - pi).squaredNorm() >= reach*reach
+                 && h > 0)
+                {
+                    continue;
+                }
+                const int w = faceWall_[*f];
+                add(i, -1 - w, bi, -1, ri + m, ri + m);
             }
         }
 
@@ -254,4 +273,230 @@ void clumpDEM::world::computeForces(double h)
 {
     // The law's own instance of the contact loop (contactModelKernel<Law>)
     model_->computeForces(*this, h);
+}
+
+
+void clumpDEM::world::buildFaceGrid(double reach)
+{
+    if (reach == faceGridReach_) return;
+    faceGridReach_ = reach;
+    vector lo = vector::Constant(1e300), hi = vector::Constant(-1e300);
+    for (const wallFace& f : faces_)
+    {
+        vector a, b;
+        f.bounds(a, b);
+        lo = lo.cwiseMin(a);
+        hi = hi.cwiseMax(b);
+    }
+    lo.array() -= reach;
+    hi.array() += reach;
+    const int nd = settings_.nDim;
+    // Cells of at least the reach, at most 256 along an axis
+    double cell = reach;
+    for (int d = 0; d < nd; ++d)
+    {
+        cell = std::max(cell, (hi[d] - lo[d])/256);
+    }
+    faceGridOrigin_ = lo;
+    faceGridCell_ = cell;
+    for (int d = 0; d < 3; ++d)
+    {
+        faceGridN_[d] =
+            d < nd ? std::max(1, int(std::ceil((hi[d] - lo[d])/cell))) : 1;
+    }
+    const int nx = faceGridN_[0], ny = faceGridN_[1], nz = faceGridN_[2];
+    std::vector<int> count(size_t(nx)*ny*nz + 1, 0);
+    // Each face in every cell that its box grown by the reach meets
+    auto range = [&](const wallFace& f, int i0[3], int i1[3])
+    {
+        vector a, b;
+        f.bounds(a, b);
+        for (int d = 0; d < 3; ++d)
+        {
+            if (d >= nd)
+            {
+                i0[d] = i1[d] = 0;
+                continue;
+            }
+            i0[d] = std::max(0, int(std::floor((a[d] - reach - lo[d])/cell)));
+            i1[d] = std::min(faceGridN_[d] - 1, int(std::floor((b[d] + reach - lo[d])/cell)));
+        }
+    };
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        if (pass == 1)
+        {
+            int sum = 0;
+            for (size_t c = 0; c + 1 < count.size(); ++c)
+            {
+                const int k = count[c];
+                count[c] = sum;
+                sum += k;
+            }
+            count.back() = sum;
+            faceGridStart_ = count;
+            faceGridItems_.assign(sum, -1);
+        }
+        for (int fi = 0; fi < int(faces_.size()); ++fi)
+        {
+            int i0[3], i1[3];
+            range(faces_[fi], i0, i1);
+            for (int k = i0[2]; k <= i1[2]; ++k)
+            for (int j = i0[1]; j <= i1[1]; ++j)
+            for (int i = i0[0]; i <= i1[0]; ++i)
+            {
+                const size_t c = (size_t(k)*ny + j)*nx + i;
+                if (pass == 0) ++count[c];
+                else faceGridItems_[count[c]++] = fi;
+            }
+        }
+    }
+}
+
+
+void clumpDEM::world::facesNear
+(
+    const vector& p, const int*& begin, const int*& end
+) const
+{
+    begin = end = nullptr;
+    if (faces_.empty() || faceGridStart_.empty()) return;
+    int ijk[3];
+    for (int d = 0; d < 3; ++d)
+    {
+        if (faceGridN_[d] == 1)
+        {
+            ijk[d] = 0;
+            continue;
+        }
+        const double x = (p[d] - faceGridOrigin_[d])/faceGridCell_;
+        if (!(x >= 0) || x >= faceGridN_[d]) return;
+        ijk[d] = int(x);
+    }
+    const size_t c =
+        (size_t(ijk[2])*faceGridN_[1] + ijk[1])*faceGridN_[0] + ijk[0];
+    begin = faceGridItems_.data() + faceGridStart_[c];
+    end = faceGridItems_.data() + faceGridStart_[c + 1];
+}
+
+
+void clumpDEM::world::evaluateFaces()
+{
+    // Runs of face-wall neighbours of one element (built one after the
+    // other by buildNeighbours)
+    const double notTaken = -1e300;
+    const int nn = int(neighbours_.size());
+    std::vector<int> run, taken;
+    std::vector<vector> points;
+    for (int k = 0; k < nn; )
+    {
+        neighbour& e0 = neighbours_[k];
+        if (e0.j >= 0 || wallFace_[-1 - e0.j] < 0)
+        {
+            ++k;
+            continue;
+        }
+        run.clear();
+        for (; k < nn; ++k)
+        {
+            const neighbour& e = neighbours_[k];
+            if (e.i != e0.i || e.j >= 0 || wallFace_[-1 - e.j] < 0) break;
+            run.push_back(k);
+        }
+        const vector& pi = elementPosition_[e0.i];
+        const double ri = elementRadius_[e0.i];
+        const double tol = 1e-6*ri;
+
+        // Closest points: inside contacts first, then features by distance
+        struct candidate { int k; vector x; double dist; bool inside; };
+        std::vector<candidate> cs;
+        for (const int q : run)
+        {
+            neighbour& e = neighbours_[q];
+            e.faceDelta = notTaken;
+            const wallFace& f = faces_[wallFace_[-1 - e.j]];
+            const double h = f.height(pi);
+            const wallFace::point c = f.closest(pi);
+            if (c.inside ? h <= -e.reachI : h <= 0) continue;
+            cs.push_back
+            (
+                candidate{q, c.x, c.inside ? h : (c.x - pi).norm(), c.inside}
+            );
+        }
+        std::stable_sort
+        (
+            cs.begin(), cs.end(),
+            [](const candidate& a, const candidate& b)
+            {
+                return a.inside != b.inside ? a.inside : a.dist < b.dist;
+            }
+        );
+        taken.clear();
+        points.clear();
+        for (const candidate& c : cs)
+        {
+            bool seen = false;
+            for (const vector& x : points)
+            {
+                if ((c.x - x).norm() <= tol) { seen = true; break; }
+            }
+            if (!seen && !c.inside)
+            {
+                for (const int t : taken)
+                {
+                    const neighbour& et = neighbours_[t];
+                    const wallFace& ft = faces_[wallFace_[-1 - et.j]];
+                    if (et.faceDelta > notTaken && ft.contains(c.x, tol))
+                    {
+                        seen = true;
+                        break;
+                    }
+                }
+            }
+            if (seen) continue;
+            neighbour& e = neighbours_[c.k];
+            const wallFace& f = faces_[wallFace_[-1 - e.j]];
+            e.faceDelta = e.reachI - c.dist;
+            e.n = c.inside ? vector(-f.normal()) : vector((c.x - pi)/c.dist);
+            if (c.inside) taken.push_back(c.k);
+            points.push_back(c.x);
+        }
+
+        // Histories: a contact of this element with a face of a surface
+        // that ends now, and one with another face of the same surface that
+        // starts now, are one contact moving over the faces
+        for (const int q : run)
+        {
+            neighbour& r = neighbours_[q];
+            if (r.active || !(r.faceDelta > 0)) continue;
+            int best = -1;
+            double bestDot = -2;
+            for (const int d : run)
+            {
+                const neighbour& dn = neighbours_[d];
+                if
+                (
+                    !dn.active || dn.faceDelta > 0
+                 || wallGroup_[-1 - dn.j] != wallGroup_[-1 - r.j]
+                )
+                {
+                    continue;
+                }
+                const double dot = r.n.dot(dn.n);
+                if (dot > bestDot)
+                {
+                    bestDot = dot;
+                    best = d;
+                }
+            }
+            if (best >= 0)
+            {
+                neighbour& dn = neighbours_[best];
+                r.c = dn.c;
+                r.c.j = r.j;
+                r.active = true;
+                dn.active = false;
+            }
+        }
+    }
 }

@@ -115,6 +115,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
         }
     }
     if (moved) buildNeighbours();
+    if (!faces_.empty()) evaluateFaces();
 
     // Pass 1: overlap, normal and point of every listed pair; the active
     // ones into their pair groups, the film force on those in its range
@@ -152,6 +153,22 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
             const double dist = std::sqrt(d2);
             delta = e.contactDistance - dist;
             n = dist > 0 ? vector(d/dist) : vector::UnitX();
+        }
+        else if (wallFace_[-1 - e.j] >= 0)
+        {
+            // A wall face: overlap and normal from evaluateFaces
+            delta = e.faceDelta;
+            if (delta <= 0)
+            {
+                e.active = false;
+                if (lubricating && delta > -1e300)
+                {
+                    const double ri = elementRadius_[e.i];
+                    lubricationForce(e, e.n, pi, ri, margin - delta, ri);
+                }
+                continue;
+            }
+            n = e.n;
         }
         else
         {

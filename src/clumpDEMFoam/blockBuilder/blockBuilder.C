@@ -411,7 +411,21 @@ std::string Foam::blockBuilder::placementError
         // Inside the walls
         for (const clumpDEM::wall& wl : walls_)
         {
-            const double dist = wl.normal.dot(centres[i] - wl.point);
+            double dist = wl.normal.dot(centres[i] - wl.point);
+            if (!wl.polygon.empty())
+            {
+                // A face: the distance to its closest point; behind its
+                // plane by more than the radius is the other side of a
+                // non-convex surface
+                const clumpDEM::wallFace f(wl, nDim_);
+                const clumpDEM::wallFace::point c = f.closest(centres[i]);
+                const double h = f.height(centres[i]);
+                if (h < -els[i].radius || (!c.inside && h <= 0))
+                {
+                    continue;
+                }
+                dist = c.inside ? h : (centres[i] - c.x).norm();
+            }
             if (dist < els[i].radius*(1 - tolerance - 1e-12) + gap)
             {
                 msg << "element " << i << " (centre " << str(centres[i])
