@@ -128,6 +128,15 @@ clumpDEM::wallFace::point clumpDEM::wallFace::closest(const vector& p) const
 }
 
 
+double clumpDEM::wallFace::distance(const vector& p, double r) const
+{
+    const point c = closest(p);
+    const double h = height(p);
+    if (c.inside) return h < -r ? 1e300 : h;
+    return h <= 0 ? 1e300 : (c.x - p).norm();
+}
+
+
 bool clumpDEM::wallFace::contains(const vector& x, double tol) const
 {
     if (std::abs(height(x)) > tol) return false;

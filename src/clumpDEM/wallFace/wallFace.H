@@ -72,6 +72,12 @@ public:
     //- The closest point of the face to p
     point closest(const vector& p) const;
 
+    //- Distance from p to the face (height over the plane if p projects
+    //  inside it, else to the closest point of its boundary); 1e300 where
+    //  an element of radius r at p cannot touch it from the domain side
+    //  (more than r behind the plane, or behind it and beside the face)
+    double distance(const vector& p, double r) const;
+
     //- Whether x (a point on or near the plane) lies on the face, within
     //  tol of its plane and at most tol outside its boundary
     bool contains(const vector& x, double tol) const;

@@ -360,13 +360,8 @@ void clumpDEM::world::check() const
                 // A face: the distance to its closest point (an element far
                 // behind its plane is on the other side of a non-convex
                 // surface, not in contact)
-                const wallFace& f = faces_[wallFace_[wi]];
-                const wallFace::point c = f.closest(p);
-                if (f.height(p) < -elementRadius_[i] || (!c.inside && f.height(p) <= 0))
-                {
-                    continue;
-                }
-                d = c.inside ? f.height(p) : (p - c.x).norm();
+                d = faces_[wallFace_[wi]].distance(p, elementRadius_[i]);
+                if (d > 1e299) continue;
             }
             if (d < 0 || elementRadius_[i] - d > tol*elementRadius_[i])
             {

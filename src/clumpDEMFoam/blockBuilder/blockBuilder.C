@@ -417,14 +417,11 @@ std::string Foam::blockBuilder::placementError
                 // A face: the distance to its closest point; behind its
                 // plane by more than the radius is the other side of a
                 // non-convex surface
-                const clumpDEM::wallFace f(wl, nDim_);
-                const clumpDEM::wallFace::point c = f.closest(centres[i]);
-                const double h = f.height(centres[i]);
-                if (h < -els[i].radius || (!c.inside && h <= 0))
-                {
-                    continue;
-                }
-                dist = c.inside ? h : (centres[i] - c.x).norm();
+                dist = clumpDEM::wallFace(wl, nDim_).distance
+                (
+                    centres[i], els[i].radius
+                );
+                if (dist > 1e299) continue;
             }
             if (dist < els[i].radius*(1 - tolerance - 1e-12) + gap)
             {

@@ -301,10 +301,33 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
     {
         Info<< depth_ << " m, mid-plane z = " << zMid_ << ")";
     }
-    Info<< ", " << walls_.size() << " walls:";
+    // The planes by name, the faces by surface
+    label nPlanes = 0;
     for (const clumpDEM::wall& w : walls_)
     {
-        Info<< ' ' << w.name.c_str();
+        nPlanes += w.polygon.empty();
+    }
+    Info<< ", " << nPlanes << " wall planes:";
+    std::vector<std::pair<std::string, label>> surfaces;
+    for (const clumpDEM::wall& w : walls_)
+    {
+        if (w.polygon.empty())
+        {
+            Info<< ' ' << w.name.c_str();
+        }
+        else if (surfaces.empty() || surfaces.back().first != w.surface)
+        {
+            surfaces.emplace_back(w.surface, 1);
+        }
+        else
+        {
+            ++surfaces.back().second;
+        }
+    }
+    for (const auto& sf : surfaces)
+    {
+        Info<< nl << "    wall faces: " << sf.second << " of surface "
+            << sf.first.c_str();
     }
     Info<< nl
         << "    contact model " << s.contactModel.c_str()
@@ -341,11 +364,13 @@ Foam::scalar Foam::blockSystem::maxOverlap() const
             const clumpDEM::vector ca = w.elementCentre(a, i);
             for (const clumpDEM::wall& wl : walls_)
             {
-                maxDelta = max
+                const scalar d =
                 (
-                    maxDelta,
-                    ea[i].radius - wl.normal.dot(ca - wl.point)
+                    wl.polygon.empty()
+                  ? wl.normal.dot(ca - wl.point)
+                  : clumpDEM::wallFace(wl, nDim_).distance(ca, ea[i].radius)
                 );
+                maxDelta = max(maxDelta, ea[i].radius - d);
             }
         }
 

@@ -284,9 +284,16 @@ def checkRestart(caseA, caseB, time):
 
 
 def checkLShape(case):
-    """the disc at rest on the floor: y = radius less the static overlap"""
-    y = table(case)[0].col("y")[-1]
-    report("lShape: resting disc centre height [m]", y, 0.005*0.99, 0.005)
+    """the discs at rest on the floor: y = radius less the static overlap;
+    the second thrown up against the ceiling of the lower-right arm (y = 0.1,
+    wall faces), overlapping it by less than 5 % of its radius"""
+    tab = table(case)
+    for b in (0, 1):
+        y = tab[b].col("y")[-1]
+        report("lShape: disc %d at rest, centre height [m]" % b, y,
+               0.005*0.99, 0.005)
+    report("lShape: thrown disc, highest centre [m] (ceiling - r = 0.095)",
+           tab[1].col("y").max(), 0.09, 0.1 - 0.005*0.95)
 
 
 def checkListedWalls(case):
