@@ -22,34 +22,31 @@ t = blockTables.blockState(case)
 a = t.array()
 col = {n: t.index(n) for n in ['time', 'block', 'x', 'y', 'vx', 'vy',
                                 'omega_z']}
-times = np.unique(a[:, col['time']])
-times = times[times >= t0 - 1e-9]
+nBlocks = int(a[:, col['block']].max()) + 1
+a = a[a[:, col['time']] >= t0 - 1e-9]
+# The last row of each (time, block): at a restart time both segments have
+# one. Keys ordered by time, then block
+tKey = np.round(a[:, col['time']] * 1e9).astype(np.int64)
+key = tKey * nBlocks + a[:, col['block']].astype(np.int64)
+_, first = np.unique(key[::-1], return_index=True)
+a = a[len(key) - 1 - first]
+tKey = np.round(a[:, col['time']] * 1e9).astype(np.int64)
+uniqueT, ti = np.unique(tKey, return_inverse=True)
+times = uniqueT * 1e-9
 if len(times) < 2:
     print('FAIL: fewer than two written times from t = %g s' % t0)
     sys.exit(1)
-
-
-nBlocks = int(a[:, col['block']].max()) + 1
-
-
-def at(time):
-    """The blocks at a written time (the last row of each block: at a
-    restart time both segments have one)."""
-    return a[np.abs(a[:, col['time']] - time) < 1e-9][-nBlocks:]
-
-
-ref = at(times[0])
+blk = a[:, col['block']].astype(int)
+ref = a[ti == 0]
+refX = np.zeros(nBlocks)
+refY = np.zeros(nBlocks)
+refX[ref[:, col['block']].astype(int)] = ref[:, col['x']]
+refY[ref[:, col['block']].astype(int)] = ref[:, col['y']]
 # speeds as the energy's measure: sum of v^2 (mass-free; the same blocks)
 status = 0
-drift = 0.0
-speed2 = []
-for time in times:
-    s = at(time)
-    d = np.hypot(s[:, col['x']] - ref[:, col['x']],
-                 s[:, col['y']] - ref[:, col['y']])
-    drift = max(drift, float(d.max()))
-    speed2.append(float(np.sum(s[:, col['vx']]**2 + s[:, col['vy']]**2
-                               + (s[:, col['omega_z']] * L)**2)))
+drift = float(np.hypot(a[:, col['x']] - refX[blk], a[:, col['y']] - refY[blk]).max())
+speed2 = list(np.bincount(ti, weights=a[:, col['vx']]**2 + a[:, col['vy']]**2
+                          + (a[:, col['omega_z']] * L)**2))
 print('written times %g..%g s (%d); largest drift %.3g r; sum of v^2 at the '
       'start %.3g, largest after %.3g, at the end %.3g (m/s)^2'
       % (times[0], times[-1], len(times), drift / r, speed2[0],
