@@ -107,12 +107,38 @@ Foam::blockCoverage::blockCoverage
         zeroGradientFvPatchScalarField::typeName
     )
 {
+    setImageShifts();
     checkResolution();
     update();
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::blockCoverage::setImageShifts()
+{
+    // Every combination of -1, 0, +1 translations but none
+    const std::vector<clumpDEM::world::periodicity>& per =
+        blocks_.world().periodic();
+    imageShifts_.clear();
+    label total = 1;
+    for (size_t k = 0; k < per.size(); ++k) total *= 3;
+    for (label code = 0; code < total; ++code)
+    {
+        vector S(Zero);
+        label c = code;
+        for (const clumpDEM::world::periodicity& p : per)
+        {
+            S += scalar(c % 3 - 1)*toFoam(p.translation);
+            c /= 3;
+        }
+        if (mag(S) > 0)
+        {
+            imageShifts_.append(S);
+        }
+    }
+}
+
 
 void Foam::blockCoverage::update()
 {
@@ -148,10 +174,36 @@ void Foam::blockCoverage::update()
             }
 
             solidFraction_.cover(centres, radii, cells, frac, cents);
-
             cells_[b] = cells;
             fractions_[b] = frac;
             centroids_[b] = cents;
+
+            // Periodic directions: the images of the block that reach into
+            // the mesh cover their cells too
+            forAll(imageShifts_, k)
+            {
+                const vector& S = imageShifts_[k];
+                const boundBox& bb = mesh_.bounds();
+                bool reaches = false;
+                forAll(centres, e)
+                {
+                    const point p(centres[e] + S);
+                    const vector r(radii[e]*vector::one);
+                    if (boundBox(p - r, p + r).overlaps(bb))
+                    {
+                        reaches = true;
+                        break;
+                    }
+                }
+                if (!reaches)
+                {
+                    continue;
+                }
+                solidFraction_.cover(centres + S, radii, cells, frac, cents);
+                cells_[b].append(cells);
+                fractions_[b].append(frac);
+                centroids_[b].append(cents);
+            }
             cachedCentre_[b] = xb;
             cachedOrientation_[b] = qb;
             cached_[b] = true;

@@ -70,6 +70,10 @@ class blockCoverage
             //  for (cached_ false: not computed yet)
             List<vector> cachedCentre_;
             List<FixedList<scalar, 4>> cachedOrientation_;
+
+            //- Periodic directions: the shifts of a block's images (every
+            //  combination of -1, 0, +1 translations but none)
+            DynamicList<vector> imageShifts_;
             boolList cached_;
 
 
@@ -91,6 +95,9 @@ class blockCoverage
 
         //- Element resolution checks (warning < 2 cells, error < 1 cell)
         void checkResolution() const;
+
+        //- The image shifts from the DEM's periodic directions
+        void setImageShifts();
 
 
 public:

@@ -52,6 +52,19 @@ Foam::tensor Foam::blockMotion::inertia(const label b) const
 }
 
 
+Foam::vector Foam::blockMotion::arm
+(
+    const label b,
+    const point& p
+) const
+{
+    return inPlane
+    (
+        toFoam(world_.minimumImage(toDEM(p) - world_.blockAt(b).x))
+    );
+}
+
+
 Foam::vector Foam::blockMotion::velocityAt
 (
     const label b,

@@ -78,6 +78,10 @@ public:
         //- Inertia tensor of block b in world axes
         tensor inertia(const label b) const;
 
+        //- From the centre of block b to p, in plane on 2D meshes; with
+        //  periodic directions from the image of the centre nearest p
+        vector arm(const label b, const point& p) const;
+
         //- Rigid velocity of block b at p (in plane on 2D meshes)
         vector velocityAt(const label b, const point& p) const;
 

@@ -8,6 +8,7 @@
 #include "fvc.H"
 #include "couplingFieldIO.H"
 #include "zeroGradientFvPatchFields.H"
+#include "cyclicPolyPatch.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -111,6 +112,7 @@ void Foam::contactBodyForce::update()
         const vector dw = motion_.solveInertia(motion_.inertia(b), Tc);
         const point xb = toFoam(B.x);
         const scalar ax = a & xb;
+        const bool periodic = !world_.periodic().empty();
         const scalar rhob = motion_.density(b);
 
         coverage_.forEachCell
@@ -118,10 +120,21 @@ void Foam::contactBodyForce::update()
             b,
             [&](const label c, const scalar phi, const point& xc)
             {
+                // periodic: the block's centre as this cell sees it (its
+                // nearest image)
                 const scalar wc = rhob*phi;
                 rA[c] += wc*a;
-                rAx[c] += wc*ax;
-                fR[c] += wc*(dw ^ (xc - xb));
+                if (periodic)
+                {
+                    const vector r = motion_.arm(b, xc);
+                    rAx[c] += wc*(a & (xc - r));
+                    fR[c] += wc*(dw ^ r);
+                }
+                else
+                {
+                    rAx[c] += wc*ax;
+                    fR[c] += wc*(dw ^ (xc - xb));
+                }
             }
         );
     }
@@ -135,6 +148,37 @@ void Foam::contactBodyForce::update()
         -(fvc::snGrad(rhoSolidA_) & mesh_.Cf())
       + fvc::snGrad(rhoSolidAx_)
       + (fvc::interpolate(fRotation_) & mesh_.Sf())/mesh_.magSf();
+
+    // Periodic: rhoSolidAx holds each cell's nearest image of the block's
+    // centre; across a cyclic face the neighbour's image is that of the
+    // neighbour's side, which lies a translation s away (s: the matching
+    // face of the other patch less this face). Its share, the gradient of
+    // rhoSolidA & s, is taken out again
+    if (!world_.periodic().empty())
+    {
+        const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+        forAll(patches, patchi)
+        {
+            if (!isA<cyclicPolyPatch>(patches[patchi]))
+            {
+                continue;
+            }
+            const cyclicPolyPatch& cp =
+                refCast<const cyclicPolyPatch>(patches[patchi]);
+            const vectorField s
+            (
+                cp.neighbPatch().faceCentres() - cp.faceCentres()
+            );
+            const vectorField aN
+            (
+                rhoSolidA_.boundaryField()[patchi].patchNeighbourField()
+            );
+            const scalarField& delta =
+                mesh_.nonOrthDeltaCoeffs().boundaryField()[patchi];
+            scalarField& f = force_.boundaryFieldRef()[patchi];
+            f -= delta*(aN & s);
+        }
+    }
 }
 
 

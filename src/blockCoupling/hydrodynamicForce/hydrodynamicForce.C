@@ -43,7 +43,6 @@ void Foam::hydrodynamicForce::meanIncrement
 
     for (label b = 0; b < nB; ++b)
     {
-        const point xb = motion_.centre(b);
         const scalar rhob = motion_.density(b);
         coverage_.forEachCell
         (
@@ -54,7 +53,7 @@ void Foam::hydrodynamicForce::meanIncrement
                 (
                     b,
                     rhob*phi*V[c],
-                    motion_.inPlane(xc - xb),
+                    motion_.arm(b, xc),
                     U[c] - motion_.velocityAt(b, xc)
                 );
             }

@@ -50,7 +50,6 @@ void Foam::rigidBodyProjection::carryLiquid
 
     for (label b = 0; b < nB; ++b)
     {
-        const point xb = motion_.centre(b);
         coverage_.forEachCell
         (
             b,
@@ -62,7 +61,7 @@ void Foam::rigidBodyProjection::carryLiquid
                 const point& xl = liquidCentroid[c];
                 m.add
                 (
-                    b, E, motion_.inPlane(xl - xb),
+                    b, E, motion_.arm(b, xl),
                     U[c] - motion_.velocityAt(b, xl)
                 );
             }

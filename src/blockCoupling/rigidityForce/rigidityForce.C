@@ -120,7 +120,6 @@ void Foam::rigidityForce::iterate
 
     auto visit = [&](const label b, auto&& cellOp)
     {
-        const point xb = motion_.centre(b);
         const scalar rhob = motion_.density(b);
         coverage_.forEachCell
         (
@@ -130,8 +129,8 @@ void Foam::rigidityForce::iterate
                 const scalar w = rhob*phi*V[c];
                 const scalar E =
                     max(rhoc[c] - rhoS[c], scalar(0))*V[c]*phi/coveredSum[c];
-                const vector rs = motion_.inPlane(xc - xb);
-                const vector rl = motion_.inPlane(liquidCentroid(c) - xb);
+                const vector rs = motion_.arm(b, xc);
+                const vector rl = motion_.arm(b, liquidCentroid(c));
                 cellOp(c, w, E, rs, rl);
             }
         );

@@ -136,6 +136,87 @@ void clumpDEM::world::addWall(const wall& w)
 }
 
 
+void clumpDEM::world::addPeriodic(const periodicity& p)
+{
+    const double L = p.translation.norm();
+    if (!(L > 0) || !p.origin.allFinite() || !p.translation.allFinite())
+    {
+        throw inputError("periodic direction: translation " + str(p.translation) + " is not a valid vector");
+    }
+    if (settings_.nDim == 2 && std::abs(p.translation.z()) > 1e-12*L)
+    {
+        throw inputError("periodic direction: translation " + str(p.translation) + " has a z component in 2D");
+    }
+    for (const periodicity& q : periodic_)
+    {
+        if (std::abs(q.translation.dot(p.translation)) > 1e-9*L*q.translation.norm())
+        {
+            throw inputError("periodic direction: translation " + str(p.translation) + " is not normal to " + str(q.translation));
+        }
+    }
+    periodicity pn = p;
+    if (settings_.nDim == 2) pn.translation.z() = 0;
+    periodic_.push_back(pn);
+    // Images: the sign combinations whose first non-zero sign is +
+    const int n = int(periodic_.size());
+    imageShifts_.clear();
+    imageSigns_.clear();
+    int total = 1;
+    for (int k = 0; k < n; ++k) total *= 3;
+    for (int code = 0; code < total; ++code)
+    {
+        std::vector<int> sg(n);
+        int c = code, first = 0;
+        vector shift = vector::Zero();
+        for (int k = 0; k < n; ++k)
+        {
+            sg[k] = c % 3 - 1;
+            c /= 3;
+            shift += sg[k]*periodic_[k].translation;
+        }
+        for (int k = n - 1; k >= 0; --k)
+        {
+            if (sg[k] != 0) first = sg[k];
+        }
+        if (first > 0)
+        {
+            imageShifts_.push_back(shift);
+            imageSigns_.push_back(sg);
+        }
+    }
+    rebuild_ = true;
+}
+
+
+clumpDEM::vector clumpDEM::world::minimumImage(const vector& d) const
+{
+    vector r = d;
+    for (const periodicity& p : periodic_)
+    {
+        const double s = r.dot(p.translation)/p.translation.squaredNorm();
+        r -= std::round(s)*p.translation;
+    }
+    return r;
+}
+
+
+void clumpDEM::world::wrapPeriodic()
+{
+    for (block& k : blocks_)
+    {
+        for (const periodicity& p : periodic_)
+        {
+            const double s =
+                (k.x - p.origin).dot(p.translation)/p.translation.squaredNorm();
+            if (s >= 1 || s < 0)
+            {
+                k.x -= std::floor(s)*p.translation;
+            }
+        }
+    }
+}
+
+
 double clumpDEM::world::damping
 (
     const materialPair& p, const std::string& where
@@ -346,6 +427,31 @@ void clumpDEM::world::check() const
             );
         }
     }
+    // Blocks against the periods: a block and its image must not meet
+    for (const periodicity& p : periodic_)
+    {
+        const double L = p.translation.norm();
+        for (int b = 0; b < nBlocks(); ++b)
+        {
+            double reach = 0;
+            const vector& x = blocks_[b].x;
+            for (int i = blockStart_[b]; i < blockStart_[b + 1]; ++i)
+            {
+                const int e = i - blockStart_[b];
+                reach = std::max(reach, (elementCentre(b, e) - x).norm() + elementRadius_[i]);
+            }
+            if (4*reach + 2*settings_.neighbourSkin*maxRadius_ >= L)
+            {
+                throw inputError
+                (
+                    "block " + std::to_string(b) + " (reach "
+                  + std::to_string(reach) + " from its centre) is too large"
+                    " for the periodic length " + std::to_string(L)
+                  + ": it must stay below a quarter of it"
+                );
+            }
+        }
+    }
     // Elements against walls
     for (int i = 0; i < nElements(); ++i)
     {
@@ -434,7 +540,8 @@ clumpDEM::vector clumpDEM::world::elementCentre(int b, int e) const
 clumpDEM::vector clumpDEM::world::velocityAt(int b, const vector& p) const
 {
     const block& k = blocks_[b];
-    return k.v + k.omega.cross(p - k.x);
+    const vector r = periodic_.empty() ? vector(p - k.x) : minimumImage(p - k.x);
+    return k.v + k.omega.cross(r);
 }
 
 
@@ -624,6 +731,14 @@ void clumpDEM::world::advance(double dt)
     time_ += dt;
     lastSubSteps_ = int(n);
     updateSleep();
+    if (!periodic_.empty())
+    {
+        wrapPeriodic();
+        for (int b = 0; b < nBlocks(); ++b)
+        {
+            positionAfterAdvance_[b] = blocks_[b].x;
+        }
+    }
 }
 
 

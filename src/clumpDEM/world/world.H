@@ -122,6 +122,15 @@ public:
         int calm = 0;               // consecutive calm advances (sleeping)
     };
 
+    //- A periodic direction: a block that leaves through the plane at
+    //  origin + translation comes back through the one at origin (and the
+    //  other way), contacts act across it (translational only)
+    struct periodicity
+    {
+        vector origin;              // a point of the first plane
+        vector translation;         // from the first plane to the second
+    };
+
     //- One contact of owner element i with element j (j >= 0) or wall -1 - j;
     //  xi is the spring of i relative to j
     struct contact
@@ -147,6 +156,16 @@ private:
     std::vector<int> wallFace_, wallGroup_;
     std::vector<wallFace> faces_;
     std::vector<int> faceWall_;              // per face: its wall
+
+    // Periodic directions; the shifts of the images that the neighbour
+    // search adds (half of the combinations of +-translation: each pair
+    // across a periodic plane is found once)
+    std::vector<periodicity> periodic_;
+    std::vector<vector> imageShifts_;
+    std::vector<std::vector<int>> imageSigns_;
+    //- After an advance: blocks that left through a periodic plane come
+    //  back through the other
+    void wrapPeriodic();
     std::vector<block> blocks_;
     std::vector<materialPair> pairs_;      // nMat x nMat
     std::vector<materialPair> wallPairs_;  // nMat x (nWalls)
@@ -195,6 +214,8 @@ private:
         // Wall faces (evaluateFaces): the overlap of a contact taken (<= 0:
         // a gap), -1e300: not taken (its point is that of another face)
         double faceDelta;
+        // Periodic: j is seen at its position + shift (a periodic image)
+        vector shift;
         // This evaluation (active only): normal (i to j), contact point,
         // the pair group (contactGroups_)
         vector n, p;
@@ -220,8 +241,9 @@ private:
     {
         int lo, hi, n;
         double K;
-        vector kp, kNormal;
+        vector kp, kNormal;         // points as seen from lo
         double massPerK;
+        vector shiftHi;             // hi seen from lo at its position + it
     };
     std::vector<contactGroup> contactGroups_;
     //- Per block: its groups this evaluation (as lo)
@@ -242,6 +264,11 @@ private:
     std::vector<vector> sortedPosition_;
     std::vector<double> sortedRadius_;
     std::vector<int> sortedBlock_;
+    // The neighbour search's points: the elements, then their periodic
+    // images (element, shift)
+    std::vector<vector> searchPosition_;
+    std::vector<int> imageElement_;
+    std::vector<vector> imageShift_;
 
     void gatherActive();
     void buildNeighbours();
@@ -283,7 +310,11 @@ private:
     //- Effective mass of the pair (blocks bi, bj; bj < 0 a wall) at the
     //  contact point p with normal n: 1/m* = sum over the free blocks of
     //  1/m + (r x n).I^-1 (r x n), r = p - x (a fixed block adds nothing)
-    double massAt(int bi, int bj, const vector& n, const vector& p) const;
+    double massAt
+    (
+        int bi, int bj, const vector& n, const vector& p,
+        const vector& shiftJ = vector::Zero()
+    ) const;
     //- Contacts and their forces at the current positions; h: the step
     //  the tangential springs advance by (0: evaluate only)
     void computeForces(double h);
@@ -297,11 +328,12 @@ private:
     template<class Law>
     friend class contactModelKernel;
 
+    //- (p - shiftJ: the contact point seen from block j's own position)
     template<class Law>
     void contactForce
     (
         const Law& law, int bi, int bj, const vector& n, const vector& p,
-        const contactCoeffs& cc, contact& c, double h
+        const contactCoeffs& cc, contact& c, double h, const vector& shiftJ
     );
 
     //- Film force (lubrication_) of neighbour e out of contact: normal n
@@ -335,6 +367,12 @@ public:
     int addMaterial(const material&);
     int addShape(const shape&);
     void addWall(const wall&);
+    //- A periodic direction (throws inputError for a zero translation, one
+    //  out of the plane in 2D, or one not normal to those given before)
+    void addPeriodic(const periodicity&);
+    const std::vector<periodicity>& periodic() const { return periodic_; }
+    //- d less the periodic translations that bring it nearest to zero
+    vector minimumImage(const vector& d) const;
     int addBlock
     (
         int shapeI, int materialI, const vector& x, const quaternion& q,
@@ -374,6 +412,7 @@ public:
     const materialPair& wallPairOf(int mat, int wallI) const;
 
     vector elementCentre(int b, int e) const;
+    //- Rigid velocity of block b at p (periodic: of the image nearest p)
     vector velocityAt(int b, const vector& p) const;
 
     void setExternal(int b, const vector& F, const vector& T);

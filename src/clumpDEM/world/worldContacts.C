@@ -36,14 +36,15 @@ clumpDEM::contactCoeffs clumpDEM::world::coeffsFor
 
 double clumpDEM::world::massAt
 (
-    int bi, int bj, const vector& n, const vector& p
+    int bi, int bj, const vector& n, const vector& p, const vector& shiftJ
 ) const
 {
     double inv = 0;
     for (const int b : {bi, bj})
     {
         if (b < 0 || blocks_[b].fixed) continue;
-        const vector w = (p - blocks_[b].x).cross(n);
+        const vector arm = b == bi ? vector(p - blocks_[b].x) : vector(p - shiftJ - blocks_[b].x);
+        const vector w = arm.cross(n);
         const tensor& R = rotation_[b];
         inv += 1/blocks_[b].mass
           + w.dot(R*(inverseInertiaBody_[b]*(R.transpose()*w)));
@@ -89,7 +90,11 @@ int clumpDEM::world::groupOf(const neighbour& e)
     blockGroups_[lo].push_back(int(contactGroups_.size()));
     contactGroups_.push_back
     (
-        contactGroup{lo, hi, 0, 0, vector::Zero(), vector::Zero(), 0}
+        contactGroup
+        {
+            lo, hi, 0, 0, vector::Zero(), vector::Zero(), 0,
+            e.blockI == lo ? e.shift : vector(-e.shift)
+        }
     );
     return blockGroups_[lo].back();
 }
@@ -179,15 +184,49 @@ void clumpDEM::world::buildNeighbours()
 
     if (!historiesGathered_) gatherActive();
     historiesGathered_ = false;
-    cells_.build(elementPosition_, 2*maxRadius_ + m + skin, settings_.nDim);
-    const std::vector<int>& items = cells_.items();
-    sortedPosition_.resize(nEl);
-    sortedRadius_.resize(nEl);
-    sortedBlock_.resize(nEl);
-    for (int s = 0; s < nEl; ++s)
+    const double cellSize = 2*maxRadius_ + m + skin;
+    // Periodic images of the elements near a periodic plane, for the
+    // shifts of imageShifts_ (an element within cellSize of the first plane
+    // for a + sign, of the second for a - sign)
+    const std::vector<vector>* search = &elementPosition_;
+    imageElement_.clear();
+    imageShift_.clear();
+    if (!periodic_.empty())
     {
-        const int e = items[s];
-        sortedPosition_[s] = elementPosition_[e];
+        searchPosition_ = elementPosition_;
+        for (int e = 0; e < nEl; ++e)
+        {
+            for (size_t k = 0; k < imageShifts_.size(); ++k)
+            {
+                bool near = true;
+                for (size_t d = 0; d < periodic_.size() && near; ++d)
+                {
+                    const int sg = imageSigns_[k][d];
+                    if (sg == 0) continue;
+                    const periodicity& p = periodic_[d];
+                    const double L = p.translation.norm();
+                    const double s = (elementPosition_[e] - p.origin).dot(p.translation)/L;
+                    near = sg > 0 ? s < cellSize : s > L - cellSize;
+                }
+                if (!near) continue;
+                searchPosition_.push_back(elementPosition_[e] + imageShifts_[k]);
+                imageElement_.push_back(e);
+                imageShift_.push_back(imageShifts_[k]);
+            }
+        }
+        search = &searchPosition_;
+    }
+    const int nSearch = int(search->size());
+    cells_.build(*search, cellSize, settings_.nDim);
+    const std::vector<int>& items = cells_.items();
+    sortedPosition_.resize(nSearch);
+    sortedRadius_.resize(nSearch);
+    sortedBlock_.resize(nSearch);
+    for (int s = 0; s < nSearch; ++s)
+    {
+        const int k = items[s];
+        const int e = k < nEl ? k : imageElement_[k - nEl];
+        sortedPosition_[s] = (*search)[k];
         sortedRadius_[s] = elementRadius_[e];
         sortedBlock_[s] = blocks_[elementBlock_[e]].fixed ? -1 - elementBlock_[e] : elementBlock_[e];
     }
@@ -196,17 +235,27 @@ void clumpDEM::world::buildNeighbours()
     const int nw = int(walls_.size());
     const int nz = twoD ? 0 : 1;
     const int nx = cells_.nx(), ny = cells_.ny(), nzc = cells_.nz();
-    auto add = [this](int i, int j, int bi, int bj, double ri, double rs)
+    auto add = [this]
+    (
+        int i, int j, int bi, int bj, double ri, double rs,
+        const vector& shift
+    )
     {
-        neighbour e{i, j, bi, bj, ri, rs, false, contact(), 0, vector::Zero(), vector::Zero(), -1};
+        neighbour e
+        {
+            i, j, bi, bj, ri, rs, false, contact(), 0, shift,
+            vector::Zero(), vector::Zero(), -1
+        };
         e.active = carried(i, j, e.c);
         neighbours_.push_back(e);
     };
+    const vector noShift = vector::Zero();
     if (!faces_.empty()) buildFaceGrid(maxRadius_ + m + skin);
 
-    for (int a = 0; a < nEl; ++a)
+    for (int a = 0; a < nSearch; ++a)
     {
         const int i = items[a];
+        if (i >= nEl) continue;             // images own no pairs
         const int bi = elementBlock_[i];
         const vector& pi = sortedPosition_[a];
         const double ri = sortedRadius_[a];
@@ -219,7 +268,7 @@ void clumpDEM::world::buildNeighbours()
                 const wall& wl = walls_[w];
                 if (wallFace_[w] < 0 && (pi - wl.point).dot(wl.normal) < ri + m + skin)
                 {
-                    add(i, -1 - w, bi, -1, ri + m, ri + m);
+                    add(i, -1 - w, bi, -1, ri + m, ri + m, noShift);
                 }
             }
             // The faces near it, in the order of the faces
@@ -238,7 +287,7 @@ void clumpDEM::world::buildNeighbours()
                     continue;
                 }
                 const int w = faceWall_[*f];
-                add(i, -1 - w, bi, -1, ri + m, ri + m);
+                add(i, -1 - w, bi, -1, ri + m, ri + m, noShift);
             }
         }
 
@@ -250,17 +299,28 @@ void clumpDEM::world::buildNeighbours()
         for (int kk = k0; kk <= k1; ++kk)
         for (int jj = j0; jj <= j1; ++jj)
         {
-            const int s0 =
-                std::max(cells_.start(cells_.index(i0, jj, kk)), a + 1);
+            const int sStart = cells_.start(cells_.index(i0, jj, kk));
+            const int s0 = imageElement_.empty() ? std::max(sStart, a + 1) : sStart;
             const int s1 = cells_.start(cells_.index(i1, jj, kk) + 1);
             for (int s = s0; s < s1; ++s)
             {
+                // Elements after this one in cell order; images all
+                const int k = items[s];
+                if (k < nEl && s <= a) continue;
                 const int sb = sortedBlock_[s];
-                if (sb == bi || (fixedI && sb < 0) || sb == -1 - bi) continue;
+                if ((k < nEl && sb == bi) || (fixedI && sb < 0)) continue;
+                if (k < nEl && sb == -1 - bi) continue;
                 const double rs = ri + sortedRadius_[s] + m;
                 const double rc = rs + skin;
                 if ((sortedPosition_[s] - pi).squaredNorm() >= rc*rc) continue;
-                add(i, items[s], bi, sb < 0 ? -1 - sb : sb, ri + 0.5*m, rs);
+                const int j = k < nEl ? k : imageElement_[k - nEl];
+                const int bj = sb < 0 ? -1 - sb : sb;
+                if (bj == bi) continue;     // a block never meets its image
+                add
+                (
+                    i, j, bi, bj, ri + 0.5*m, rs,
+                    k < nEl ? noShift : imageShift_[k - nEl]
+                );
             }
         }
     }

@@ -22,7 +22,7 @@ template<class Law>
 inline void clumpDEM::world::contactForce
 (
     const Law& law, int bi, int bj, const vector& n, const vector& p,
-    const contactCoeffs& cc, contact& c, double h
+    const contactCoeffs& cc, contact& c, double h, const vector& shiftJ
 )
 {
     // Relative velocity of i to j at the contact point; n points from i to j
@@ -32,7 +32,7 @@ inline void clumpDEM::world::contactForce
     if (bj >= 0)
     {
         const block& kj = blocks_[bj];
-        rel -= kj.v + kj.omega.cross(p - kj.x);
+        rel -= kj.v + kj.omega.cross(p - shiftJ - kj.x);
     }
     const double vn = rel.dot(n);
     const vector vt = rel - vn*n;
@@ -48,7 +48,7 @@ inline void clumpDEM::world::contactForce
     if (bj >= 0)
     {
         force_[bj] -= F;
-        torque_[bj] -= (p - blocks_[bj].x).cross(F);
+        torque_[bj] -= (p - shiftJ - blocks_[bj].x).cross(F);
     }
 }
 
@@ -69,7 +69,7 @@ inline void clumpDEM::world::lubricationForce
     if (e.blockJ >= 0)
     {
         const block& kj = blocks_[e.blockJ];
-        rel -= kj.v + kj.omega.cross(p - kj.x);
+        rel -= kj.v + kj.omega.cross(p - e.shift - kj.x);
     }
     const vector F = -c*rel.dot(n)*n;        // on element i
     force_[e.blockI] += F;
@@ -77,7 +77,7 @@ inline void clumpDEM::world::lubricationForce
     if (e.blockJ >= 0)
     {
         force_[e.blockJ] -= F;
-        torque_[e.blockJ] -= (p - blocks_[e.blockJ].x).cross(F);
+        torque_[e.blockJ] -= (p - e.shift - blocks_[e.blockJ].x).cross(F);
     }
 }
 
@@ -133,7 +133,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
         double delta;
         if (e.j >= 0)
         {
-            const vector d = elementPosition_[e.j] - pi;
+            const vector d = elementPosition_[e.j] + e.shift - pi;
             const double d2 = d.squaredNorm();
             if (d2 >= e.contactDistance*e.contactDistance)
             {
@@ -194,7 +194,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
         {
             // A new contact: no history; its effective mass from where it
             // starts, kept to its end
-            const double mstar = massAt(e.blockI, e.blockJ, n, p);
+            const double mstar = massAt(e.blockI, e.blockJ, n, p, e.shift);
             e.c = contact{e.j, vector::Zero(), 0, mstar, coeffsFor(e.i, e.j, mstar)};
             e.active = true;
         }
@@ -207,7 +207,9 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
         const double k = e.c.c.kn;
         ++g.n;
         g.K += k;
-        g.kp += k*p;
+        // the point as seen from lo (i is hi: lo is j, at its position +
+        // shift in this pair)
+        g.kp += k*(e.blockI == g.lo ? p : vector(p - e.shift));
         g.kNormal += (e.blockI == g.lo ? k : -k)*n;
         ++nActive;
     }
@@ -226,7 +228,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
         if (g.n < 2 || kn < 0.5*g.K) continue;
         const vector nm = g.kNormal/kn;
         const int bj = g.hi >= 0 ? g.hi : -1;
-        g.massPerK = massAt(g.lo, bj, nm, g.kp/g.K)/g.K;
+        g.massPerK = massAt(g.lo, bj, nm, g.kp/g.K, g.shiftHi)/g.K;
     }
 
     // Pass 2: the forces
@@ -236,14 +238,14 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
         const contactGroup& g = contactGroups_[e.group];
         if (!(g.massPerK > 0))
         {
-            contactForce(law, e.blockI, e.blockJ, e.n, e.p, e.c.c, e.c, h);
+            contactForce(law, e.blockI, e.blockJ, e.n, e.p, e.c.c, e.c, h, e.shift);
             continue;
         }
         contactCoeffs cc = e.c.c;
         const double f = std::sqrt(g.massPerK*cc.kn/e.c.mass);
         cc.cn *= f;
         cc.ct *= f;
-        contactForce(law, e.blockI, e.blockJ, e.n, e.p, cc, e.c, h);
+        contactForce(law, e.blockI, e.blockJ, e.n, e.p, cc, e.c, h, e.shift);
     }
 
     if (twoD)

@@ -6,6 +6,8 @@
 #include "blockSystem.H"
 #include "blockBuilder.H"
 #include "meshWalls.H"
+#include "cyclicPolyPatch.H"
+#include "processorCyclicPolyPatch.H"
 #include "clumpDEMFoamTools.H"
 #include "uniformDimensionedFields.H"
 #include <ctime>
@@ -200,6 +202,81 @@ bool Foam::blockSystem::readState()
 }
 
 
+void Foam::blockSystem::addPeriodic()
+{
+    // Each pair of cyclic patches: the area-weighted centres of its two
+    // sides (their faces, and those of the processorCyclic patches that a
+    // decomposition made of them), summed over the processors
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    const label nP = patches.size();
+    List<vector> areaCentre(nP, Zero);
+    scalarList area(nP, Zero);
+    forAll(patches, patchi)
+    {
+        const polyPatch& pp = patches[patchi];
+        label cyclici = -1;
+        if (isA<processorCyclicPolyPatch>(pp))
+        {
+            // The flow coupling corrects its contact body force on the
+            // cyclic faces from the matching face of the other side
+            FatalErrorInFunction
+                << "patch " << pp.name() << ": a cyclic pair split across"
+                << " processors; keep each pair on one processor"
+                << " (decomposeParDict: preservePatches (<both patches>);)"
+                << exit(FatalError);
+        }
+        else if (isA<cyclicPolyPatch>(pp))
+        {
+            cyclici = patchi;
+        }
+        if (cyclici < 0)
+        {
+            continue;
+        }
+        const scalarField a(mag(pp.faceAreas()));
+        area[cyclici] += sum(a);
+        areaCentre[cyclici] += sum(a*pp.faceCentres());
+    }
+    Pstream::listCombineGather(area, plusEqOp<scalar>());
+    Pstream::listCombineScatter(area);
+    Pstream::listCombineGather(areaCentre, plusEqOp<vector>());
+    Pstream::listCombineScatter(areaCentre);
+
+    forAll(patches, patchi)
+    {
+        if (!isA<cyclicPolyPatch>(patches[patchi]))
+        {
+            continue;
+        }
+        const cyclicPolyPatch& cp =
+            refCast<const cyclicPolyPatch>(patches[patchi]);
+        if (!cp.owner())
+        {
+            continue;
+        }
+        const label nbr = cp.neighbPatchID();
+        if (!cp.parallel() || !(area[patchi] > 0) || !(area[nbr] > 0))
+        {
+            FatalErrorInFunction
+                << "cyclic patches " << cp.name() << " and "
+                << patches[nbr].name() << ": only translational cyclics"
+                << " are periodic directions of the blocks (a rotational"
+                << " one is not supported)" << exit(FatalError);
+        }
+        const vector o(areaCentre[patchi]/area[patchi]);
+        const vector T(areaCentre[nbr]/area[nbr] - o);
+        callDEM
+        (
+            dict_, "periodic patches " + cp.name() + " - " + patches[nbr].name(),
+            [&]{ world_->addPeriodic({toDEM(o), toDEM(T)}); }
+        );
+        Info<< "blockSystem: periodic direction from cyclic patch "
+            << cp.name() << " to " << patches[nbr].name() << ": translation "
+            << T << endl;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::blockSystem::blockSystem(const fvMesh& mesh)
@@ -275,6 +352,8 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
             WarningInFunction << "clumpDEM: " << msg.c_str() << endl;
         }
     );
+
+    addPeriodic();
 
     blockBuilder builder(dict_, nDim_, depth_, zMid_);
     builder.build(*world_, meshWallList, &mesh_);

@@ -194,6 +194,10 @@ class blockSystem
         //- 2D checks, nDim, depth, mid-plane
         void setDimensions();
 
+        //- The DEM's periodic directions from the mesh's translational
+        //  cyclic patches
+        void addPeriodic();
+
         //- Path of <time>/uniform/blockState (processor0's in parallel)
         fileName statePath(const word& timeName) const;
 
