@@ -18,7 +18,10 @@ repeated alone (-first i -n 1).  A scene is:
   inside the allowed 1 %), some against a side wall; and a few free blocks
   above with random velocities; some fixed, some with a release time;
 - LES (Smagorinsky) or laminar; one or two flow passes; serial or
-  mpirun -np 2 (one scene in four).
+  mpirun -np 2 (one scene in four);
+- periodic along x (one scene in three, where the blocks are below a
+  quarter of the box: cyclic patches instead of the side walls): the
+  blocks placed against a side wall then straddle the periodic plane.
 
 Each run must either end normally after its steps, with every block inside
 the box, finite fields (U, p_rgh of the last time; the block table) and
@@ -120,6 +123,19 @@ class Scene:
                            'poissonRatio': 0.3, 'friction': 0.4,
                            'restitution': rng.choice([0.3, 0.7])}}
 
+        # Periodic along x (its own generator, so that the other draws of a
+        # seed stay those of before): where every block is below a quarter
+        # of the box (world::check's bound, with the neighbour skin)
+        reach = max(float(np.max(np.linalg.norm(o, axis=1))) + r
+                    for o in offsets.values())
+        self.periodic = (random.Random('periodic %d %d' % (seed, index)).random()
+                         < 1 / 3 and 4 * reach + 0.4 * r < 0.95 * Lx)
+        per = self.periodic
+
+        def gap_x(dx):
+            """dx, periodic: to the nearest image"""
+            return (dx + 0.5 * Lx) % Lx - 0.5 * Lx if per else dx
+
         # The pile: drop blocks onto the bed and each other
         placed = []          # element centres and radii placed so far
         blocks = []
@@ -144,6 +160,9 @@ class Scene:
                 X = Lx - hi[0]
             else:
                 X = rng.uniform(-lo[0], Lx - hi[0])
+            if per and u < 0.4:
+                # across the periodic plane instead of against the wall
+                X = (X - 0.5 * (hi[0] - lo[0]) * (1 if u < 0.2 else -1)) % Lx
             Z = rng.uniform(-lo[2], Lz - hi[2]) if td else 0.5 * Lz
             if hi[0] - lo[0] > Lx or (td and hi[2] - lo[2] > Lz):
                 continue
@@ -151,7 +170,7 @@ class Scene:
             Y = max(r - oy for oy in o[:, 1])
             for (c, rc) in placed:
                 for ok in o:
-                    dx = X + ok[0] - c[0]
+                    dx = gap_x(X + ok[0] - c[0])
                     dz = (Z + ok[2] - c[2]) if td else 0.0
                     dh2 = dx * dx + dz * dz
                     if dh2 < (r + rc) ** 2:
@@ -187,7 +206,10 @@ class Scene:
                 Y = rng.uniform(0.62 * Ly - lo[1], Ly - hi[1])
                 Z = rng.uniform(-lo[2], Lz - hi[2]) if td else 0.5 * Lz
                 x = np.array([X, Y, Z])
-                if all(np.linalg.norm(x + ok - c) > r + rc + 1e-3 * r
+                if all(math.hypot(gap_x(x[0] + ok[0] - c[0]),
+                                  math.hypot(x[1] + ok[1] - c[1],
+                                             x[2] + ok[2] - c[2]))
+                       > r + rc + 1e-3 * r
                        for ok in o for (c, rc) in placed):
                     break
             else:
@@ -219,11 +241,12 @@ class Scene:
         self.max_dt = 1e-3
 
     def describe(self):
-        return ('%s %s%s, %dx%dx%d, %d blocks of %s, %.2g cells/diameter, '
+        return ('%s %s%s%s, %dx%dx%d, %d blocks of %s, %.2g cells/diameter, '
                 'ratio %.2g, %d pass%s' % (
                     '3D' if self.three_d else '2D',
                     'LES' if self.les else 'laminar',
-                    ', np 2' if self.np > 1 else '', *self.cells,
+                    ', np 2' if self.np > 1 else '',
+                    ', periodic x' if self.periodic else '', *self.cells,
                     self.n_blocks, '+'.join(self.shapes), self.cpd,
                     self.ratio, self.passes, 'es' if self.passes > 1 else ''))
 
@@ -325,7 +348,7 @@ def run_scene(work, seed, steps, keep, i):
                          s.coupling, three_d=s.three_d,
                          turbulence='LES' if s.les else 'laminar',
                          end_time=s.end_time, delta_t=s.max_dt / 10,
-                         max_delta_t=s.max_dt, np=s.np)
+                         max_delta_t=s.max_dt, np=s.np, periodic=s.periodic)
     sceneCase.mesh(case, s.np)
     o = sceneCase.run(case, np=s.np, timeout=900)
     problems = check(s, o, case)

@@ -395,10 +395,18 @@ std::string Foam::blockBuilder::placementError
 
     for (size_t i = 0; i < els.size(); ++i)
     {
-        // Inside the mesh
+        // Inside the mesh (periodic: the image in the slab of the planes)
         if (mesh)
         {
-            label celli = mesh->findCell(toFoam(centres[i]));
+            clumpDEM::vector c = centres[i];
+            for (const clumpDEM::world::periodicity& p : w.periodic())
+            {
+                const double sp =
+                    (c - p.origin).dot(p.translation)
+                   /p.translation.squaredNorm();
+                c -= std::floor(sp)*p.translation;
+            }
+            label celli = mesh->findCell(toFoam(c));
             reduce(celli, maxOp<label>());
             if (celli < 0)
             {
@@ -442,7 +450,7 @@ std::string Foam::blockBuilder::placementError
         const clumpDEM::vector& xb = w.blockAt(b).x;
         if
         (
-            (xb - x).norm()
+            w.minimumImage(xb - x).norm()
          >= s.boundingRadius() + sb.boundingRadius() + gap
         )
         {
@@ -455,7 +463,7 @@ std::string Foam::blockBuilder::placementError
                 const clumpDEM::vector cb = w.elementCentre(b, e);
                 const double rb = sb.elements()[e].radius;
                 const double rSum = els[i].radius + rb + gap;
-                const double dist = (cb - centres[i]).norm();
+                const double dist = w.minimumImage(cb - centres[i]).norm();
                 if (dist < rSum - (tolerance*min(els[i].radius, rb) + 1e-12*rSum))
                 {
                     msg << "it overlaps " << blockNames_[b] << ": its element "

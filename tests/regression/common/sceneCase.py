@@ -11,9 +11,10 @@ A dictionary is a Python dict (insertion order kept); a value is
 - an int, a float or a bool: a number or true/false.
 
 write_case(case, scene) writes a closed box (all sides walls; one cell
-deep with empty front and back in 2D) with the fvSchemes and fvSolution of
-tutorials/validation/settlingDisk; run(case) runs blockSettlingFoam and
-returns an Outcome.
+deep with empty front and back in 2D; periodic=True: periodic along x, the
+sides x = 0 and x = size cyclic patches left and right) with the fvSchemes
+and fvSolution of tutorials/validation/settlingDisk; run(case) runs
+blockSettlingFoam and returns an Outcome.
 """
 import glob
 import os
@@ -69,15 +70,17 @@ def foam_file(path, cls, obj, body, location=None):
         f.write(body)
 
 
-def block_mesh(size, cells, three_d):
+def block_mesh(size, cells, three_d, periodic=False):
     """blockMeshDict of a box [0, size] with cells (nx ny nz): walls on
-    every side, front and back empty in 2D (one cell deep)."""
+    every side, front and back empty in 2D (one cell deep); periodic: the
+    sides x = 0 and x = size cyclic (left, right)."""
     x, y, z = size
     nx, ny, nz = cells
     verts = ' '.join('(%.10g %.10g %.10g)' % p for p in [
         (0, 0, 0), (x, 0, 0), (x, y, 0), (0, y, 0),
         (0, 0, z), (x, 0, z), (x, y, z), (0, y, z)])
-    sides = '(0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)'
+    sides = ('(0 1 5 4) (3 7 6 2)' if periodic else
+             '(0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)')
     ends = '(0 3 2 1) (4 5 6 7)'
     if three_d:
         patches = 'walls { type wall; faces (%s %s); }' % (sides, ends)
@@ -85,15 +88,22 @@ def block_mesh(size, cells, three_d):
         patches = ('walls { type wall; faces (%s); }\n'
                    '    frontAndBack { type empty; faces (%s); }'
                    % (sides, ends))
+    if periodic:
+        patches += ('\n    left { type cyclic; neighbourPatch right; '
+                    'faces ((0 4 7 3)); }\n'
+                    '    right { type cyclic; neighbourPatch left; '
+                    'faces ((1 2 6 5)); }')
     return ('scale 1;\nvertices (%s);\n'
             'blocks ( hex (0 1 2 3 4 5 6 7) (%d %d %d) simpleGrading '
             '(1 1 1) );\nboundary\n(\n    %s\n);\n'
             % (verts, nx, ny, nz, patches))
 
 
-def write_fields(case, three_d):
+def write_fields(case, three_d, periodic=False):
     os.makedirs(os.path.join(case, '0'), exist_ok=True)
     empty = '' if three_d else '    frontAndBack { type empty; }\n'
+    if periodic:
+        empty += '    "(left|right)" { type cyclic; }\n'
     for name, cls, dims, value, wall in [
             ('U', 'volVectorField', '[0 1 -1 0 0 0 0]', '(0 0 0)',
              'type noSlip;'),
@@ -118,7 +128,7 @@ LES = {
 def write_case(case, size, cells, block_properties, coupling_properties,
                three_d=False, turbulence='laminar', nu=1e-5, rho=1000,
                g=(0, -9.81, 0), end_time=1e-3, delta_t=1e-4, max_co=0.5,
-               max_delta_t=2e-3, np=1):
+               max_delta_t=2e-3, np=1, periodic=False):
     """A case in folder case (made new): a box of size (x y z) [m] with
     cells (nx ny nz); block_properties and coupling_properties are dicts
     (or, for the input table, the files' text as a str)."""
@@ -127,7 +137,8 @@ def write_case(case, size, cells, block_properties, coupling_properties,
     for sub in ('system', 'constant'):
         os.makedirs(os.path.join(case, sub))
     foam_file(os.path.join(case, 'system', 'blockMeshDict'), 'dictionary',
-              'blockMeshDict', block_mesh(size, cells, three_d), 'system')
+              'blockMeshDict', block_mesh(size, cells, three_d, periodic),
+              'system')
     foam_file(os.path.join(case, 'system', 'controlDict'), 'dictionary',
               'controlDict', render({
                   'application': 'blockSettlingFoam',
@@ -143,10 +154,14 @@ def write_case(case, size, cells, block_properties, coupling_properties,
     for name in ('fvSchemes', 'fvSolution'):
         shutil.copy(os.path.join(TUTORIAL, 'system', name),
                     os.path.join(case, 'system', name))
+    # periodic: split along y, each cyclic pair kept on one processor
+    decompose = {'numberOfSubdomains': np, 'method': 'simple',
+                 'coeffs': {'n': ('(1 %d 1)' if periodic else '(%d 1 1)')
+                            % np}}
+    if periodic:
+        decompose['preservePatches'] = '(left right)'
     foam_file(os.path.join(case, 'system', 'decomposeParDict'), 'dictionary',
-              'decomposeParDict', render({
-                  'numberOfSubdomains': np, 'method': 'simple',
-                  'coeffs': {'n': '(%d 1 1)' % np}}), 'system')
+              'decomposeParDict', render(decompose), 'system')
     sim = {'simulationType': 'laminar'} if turbulence == 'laminar' else \
         {'simulationType': 'LES', 'LES': LES}
     foam_file(os.path.join(case, 'constant', 'turbulenceProperties'),
@@ -166,7 +181,7 @@ def write_case(case, size, cells, block_properties, coupling_properties,
                 f.write(d)
         else:
             foam_file(path, 'dictionary', name, render(d), 'constant')
-    write_fields(case, three_d)
+    write_fields(case, three_d, periodic)
 
 
 class Outcome:
