@@ -31,6 +31,23 @@ struct piece
 
     Foam::vector normal() const { return areaNormal/Foam::mag(areaNormal); }
     Foam::vector centre() const { return areaCentre/area; }
+
+    //- A plane of normal n and offset d of patch patchj is this piece's
+    bool holds
+    (
+        const Foam::label patchj,
+        const Foam::vector& n,
+        const Foam::scalar d,
+        const Foam::scalar normalTol,
+        const Foam::scalar offsetTol
+    ) const
+    {
+        const Foam::vector nq(normal());
+        return
+            patchi == patchj
+         && 1 - (n & nq) < normalTol
+         && Foam::mag(d - (nq & centre())) < offsetTol;
+    }
 };
 
 
@@ -48,13 +65,7 @@ void addTo
 
     for (piece& q : pieces)
     {
-        const Foam::vector nq(q.normal());
-        if
-        (
-            q.patchi == p.patchi
-         && 1 - (n & nq) < normalTol
-         && Foam::mag(d - (nq & q.centre())) < offsetTol
-        )
+        if (q.holds(p.patchi, n, d, normalTol, offsetTol))
         {
             q.area += p.area;
             q.areaNormal += p.areaNormal;
@@ -70,18 +81,143 @@ void addTo
 
 namespace Foam
 {
-    static void addFaceWalls
+
+// The faces of curved patches and of non-convex planar pieces as DEM
+// walls (wall faces), the same list on every processor
+static void addFaceWalls
+(
+    const polyMesh& mesh,
+    const boolList& curved,
+    const std::vector<piece>& nonConvex,
+    const scalar normalTol,
+    const scalar offsetTol,
+    const wordRes& selected,
+    const bool useSelection,
+    std::vector<clumpDEM::wall>& walls
+)
+{
+    // This processor's faces of curved patches and of non-convex planar
+    // pieces: patch, number of points, centre, normal, points
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    const pointField& pts = mesh.points();
+    DynamicList<scalar> data;
+    forAll(patches, patchi)
+    {
+        const polyPatch& pp = patches[patchi];
+        if
+        (
+            !isA<wallPolyPatch>(pp)
+         || (useSelection && !selected.match(pp.name()))
+        )
+        {
+            continue;
+        }
+        const vectorField Sfs(pp.faceAreas());
+        const vectorField Cfs(pp.faceCentres());
+        forAll(pp, facei)
+        {
+            const scalar a = mag(Sfs[facei]);
+            if (a < VSMALL)
+            {
+                continue;
+            }
+            bool take = curved[patchi];
+            if (!take)
+            {
+                const vector n(-Sfs[facei]/a);
+                const scalar d = n & Cfs[facei];
+                for (const piece& q : nonConvex)
+                {
+                    if (q.holds(patchi, n, d, normalTol, offsetTol))
+                    {
+                        take = true;
+                        break;
+                    }
+                }
+            }
+            if (!take)
+            {
+                continue;
+            }
+            const face& f = pp[facei];
+            data.append(patchi);
+            data.append(f.size());
+            for (direction d = 0; d < 3; ++d) data.append(Cfs[facei][d]);
+            for (direction d = 0; d < 3; ++d) data.append(-Sfs[facei][d]/a);
+            for (const label pointi : f)
+            {
+                for (direction d = 0; d < 3; ++d) data.append(pts[pointi][d]);
+            }
+        }
+    }
+
+    List<List<scalar>> allData(Pstream::nProcs());
+    allData[Pstream::myProcNo()].transfer(data);
+    Pstream::gatherList(allData);
+    Pstream::scatterList(allData);
+
+    // Every processor orders them alike: by patch and centre (rounded to
+    // 1e-9 of the mesh size), whatever the decomposition
+    const scalar L = mesh.bounds().mag();
+    std::vector<std::tuple<label, long long, long long, long long, clumpDEM::wall>> all;
+    for (const List<scalar>& list : allData)
+    {
+        for (label i = 0; i < list.size(); )
+        {
+            const label patchi = label(list[i] + 0.5);
+            const label n = label(list[i + 1] + 0.5);
+            const vector c(list[i + 2], list[i + 3], list[i + 4]);
+            const vector nf(list[i + 5], list[i + 6], list[i + 7]);
+            i += 8;
+            clumpDEM::wall w;
+            w.point = toDEM(c);
+            w.normal = toDEM(nf);
+            w.surface = patches[patchi].name();
+            for (label k = 0; k < n; ++k, i += 3)
+            {
+                w.polygon.push_back
+                (
+                    clumpDEM::vector(list[i], list[i + 1], list[i + 2])
+                );
+            }
+            all.emplace_back
+            (
+                patchi,
+                std::llround(c.x()/L*1e9), std::llround(c.y()/L*1e9),
+                std::llround(c.z()/L*1e9), w
+            );
+        }
+    }
+    std::stable_sort
     (
-        const polyMesh& mesh,
-        const boolList& curved,
-        const std::vector<piece>& nonConvex,
-        const scalar normalTol,
-        const scalar offsetTol,
-        const wordRes& selected,
-        const bool useSelection,
-        std::vector<clumpDEM::wall>& walls
+        all.begin(), all.end(),
+        [](const auto& a, const auto& b)
+        {
+            return
+                std::make_tuple(std::get<0>(a), std::get<1>(a), std::get<2>(a), std::get<3>(a))
+              < std::make_tuple(std::get<0>(b), std::get<1>(b), std::get<2>(b), std::get<3>(b));
+        }
     );
+    labelList nFaces(patches.size(), Zero);
+    for (auto& t : all)
+    {
+        clumpDEM::wall& w = std::get<4>(t);
+        const label patchi = std::get<0>(t);
+        w.name = patches[patchi].name() + "_face" + Foam::name(nFaces[patchi]++);
+        walls.push_back(w);
+    }
+    forAll(nFaces, patchi)
+    {
+        if (nFaces[patchi])
+        {
+            Info<< "meshWalls: " << nFaces[patchi] << " faces of wall patch "
+                << patches[patchi].name() << " are contact surfaces ("
+                << (curved[patchi] ? "curved" : "not convex") << ")" << endl;
+        }
+    }
 }
+
+} // End namespace Foam
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -274,146 +410,6 @@ std::vector<clumpDEM::wall> Foam::meshWalls::planes
         walls
     );
     return walls;
-}
-
-
-void Foam::addFaceWalls
-(
-    const polyMesh& mesh,
-    const boolList& curved,
-    const std::vector<piece>& nonConvex,
-    const scalar normalTol,
-    const scalar offsetTol,
-    const wordRes& selected,
-    const bool useSelection,
-    std::vector<clumpDEM::wall>& walls
-)
-{
-    // This processor's faces of curved patches and of non-convex planar
-    // pieces: patch, number of points, centre, normal, points
-    const polyBoundaryMesh& patches = mesh.boundaryMesh();
-    const pointField& pts = mesh.points();
-    DynamicList<scalar> data;
-    forAll(patches, patchi)
-    {
-        const polyPatch& pp = patches[patchi];
-        if
-        (
-            !isA<wallPolyPatch>(pp)
-         || (useSelection && !selected.match(pp.name()))
-        )
-        {
-            continue;
-        }
-        const vectorField Sfs(pp.faceAreas());
-        const vectorField Cfs(pp.faceCentres());
-        forAll(pp, facei)
-        {
-            const scalar a = mag(Sfs[facei]);
-            if (a < VSMALL)
-            {
-                continue;
-            }
-            bool take = curved[patchi];
-            if (!take)
-            {
-                const vector n(-Sfs[facei]/a);
-                const scalar d = n & Cfs[facei];
-                for (const piece& q : nonConvex)
-                {
-                    const vector nq(q.normal());
-                    if
-                    (
-                        q.patchi == patchi
-                     && 1 - (n & nq) < normalTol
-                     && mag(d - (nq & q.centre())) < offsetTol
-                    )
-                    {
-                        take = true;
-                        break;
-                    }
-                }
-            }
-            if (!take)
-            {
-                continue;
-            }
-            const face& f = pp[facei];
-            data.append(patchi);
-            data.append(f.size());
-            for (direction d = 0; d < 3; ++d) data.append(Cfs[facei][d]);
-            for (direction d = 0; d < 3; ++d) data.append(-Sfs[facei][d]/a);
-            for (const label pointi : f)
-            {
-                for (direction d = 0; d < 3; ++d) data.append(pts[pointi][d]);
-            }
-        }
-    }
-
-    List<List<scalar>> allData(Pstream::nProcs());
-    allData[Pstream::myProcNo()].transfer(data);
-    Pstream::gatherList(allData);
-    Pstream::scatterList(allData);
-
-    // Every processor orders them alike: by patch and centre (rounded to
-    // 1e-9 of the mesh size), whatever the decomposition
-    const scalar L = mesh.bounds().mag();
-    std::vector<std::tuple<label, long long, long long, long long, clumpDEM::wall>> all;
-    for (const List<scalar>& list : allData)
-    {
-        for (label i = 0; i < list.size(); )
-        {
-            const label patchi = label(list[i] + 0.5);
-            const label n = label(list[i + 1] + 0.5);
-            const vector c(list[i + 2], list[i + 3], list[i + 4]);
-            const vector nf(list[i + 5], list[i + 6], list[i + 7]);
-            i += 8;
-            clumpDEM::wall w;
-            w.point = toDEM(c);
-            w.normal = toDEM(nf);
-            w.surface = patches[patchi].name();
-            for (label k = 0; k < n; ++k, i += 3)
-            {
-                w.polygon.push_back
-                (
-                    clumpDEM::vector(list[i], list[i + 1], list[i + 2])
-                );
-            }
-            all.emplace_back
-            (
-                patchi,
-                std::llround(c.x()/L*1e9), std::llround(c.y()/L*1e9),
-                std::llround(c.z()/L*1e9), w
-            );
-        }
-    }
-    std::stable_sort
-    (
-        all.begin(), all.end(),
-        [](const auto& a, const auto& b)
-        {
-            return
-                std::make_tuple(std::get<0>(a), std::get<1>(a), std::get<2>(a), std::get<3>(a))
-              < std::make_tuple(std::get<0>(b), std::get<1>(b), std::get<2>(b), std::get<3>(b));
-        }
-    );
-    labelList nFaces(patches.size(), Zero);
-    for (auto& t : all)
-    {
-        clumpDEM::wall& w = std::get<4>(t);
-        const label patchi = std::get<0>(t);
-        w.name = patches[patchi].name() + "_face" + Foam::name(nFaces[patchi]++);
-        walls.push_back(w);
-    }
-    forAll(nFaces, patchi)
-    {
-        if (nFaces[patchi])
-        {
-            Info<< "meshWalls: " << nFaces[patchi] << " faces of wall patch "
-                << patches[patchi].name() << " are contact surfaces ("
-                << (curved[patchi] ? "curved" : "not convex") << ")" << endl;
-        }
-    }
 }
 
 

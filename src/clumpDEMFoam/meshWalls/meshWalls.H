@@ -7,7 +7,9 @@ Class
 
 Description
     The DEM walls taken from a mesh: the planar pieces of its wall-type
-    patches, as infinite planes with the unit normal pointing INTO the domain.
+    patches as infinite planes with the unit normal pointing INTO the
+    domain, and the faces of its curved and non-convex wall patches as wall
+    faces (clumpDEM::wallFace).
 
     Every face f of a wall patch has the inward unit normal n_f = -S_f/|S_f|
     and the plane offset d_f = n_f . C_f.  Faces whose normals agree within
@@ -17,14 +19,17 @@ Description
     mean normal.  A plane becomes a DEM wall only if the whole mesh lies on
     its inner side (every mesh point has n . (p - p0) >= -offsetTol*L): an
     infinite plane is a valid contact surface only where the domain is convex
-    there.  Pieces that fail this test, and patches that break into more than
-    maxPlanes pieces (curved walls), are left out with a warning; give such
-    walls as planes in blockProperties instead.
+    there.  The faces of pieces that fail this test (a ridge, an inner
+    corner), and of patches that break into more than maxPlanes pieces
+    (curved: an arc, a snapped bed), become wall faces: each face a planar
+    polygon (its points, centre and inward normal), named
+    <patch>_face<i>, its surface the patch; the log says how many of each
+    patch.
 
     Parallel: the planes of every processor are gathered and merged, then
-    sorted by (patch, normal, offset), so that all processors get the same
-    list in the same order as a serial run (the restart state refers to
-    walls by index).
+    sorted by (patch, normal, offset), and the faces gathered and sorted by
+    (patch, centre), so that all processors get the same list in the same
+    order as a serial run (the restart state refers to walls by index).
 
 Usage
     \verbatim
@@ -37,7 +42,7 @@ Usage
         use          | take walls from the mesh               | true
         normalTol    | 1 - cos(angle) for faces of one plane  | 1e-6
         offsetTol    | offset tolerance / mesh size           | 1e-6
-        maxPlanes    | more pieces in a patch: curved, ignored | 20
+        maxPlanes    | more pieces in a patch: curved, its faces | 20
         patches      | only these wall patches (wordRes)      | all
     \endtable
 
@@ -70,7 +75,7 @@ class meshWalls
 {
 public:
 
-    //- The planar wall pieces of the mesh's wall patches (see above);
+    //- The planes and wall faces of the mesh's wall patches (see above);
     //  controls from the optional dictionary (may be empty)
     static std::vector<clumpDEM::wall> planes
     (

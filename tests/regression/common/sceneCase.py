@@ -70,6 +70,27 @@ def foam_file(path, cls, obj, body, location=None):
         f.write(body)
 
 
+def set_list(path, keyword, items):
+    """Replace the list entry keyword ( ... ); of the dictionary file path
+    (in whatever layout foamDictionary left it) by one item a line."""
+    with open(path) as f:
+        text = f.read()
+    start = re.search(r'^%s\s*\(' % re.escape(keyword), text, flags=re.M)
+    if not start:
+        raise ValueError('no list %s in %s' % (keyword, path))
+    depth, i = 0, start.end() - 1
+    while True:
+        depth += {'(': 1, ')': -1}.get(text[i], 0)
+        i += 1
+        if depth == 0:
+            break
+    end = text.index(';', i) + 1
+    body = ''.join('    %s\n' % item for item in items)
+    with open(path, 'w') as f:
+        f.write(text[:start.start()] + '%s\n(\n%s);' % (keyword, body)
+                + text[end:])
+
+
 def block_mesh(size, cells, three_d, periodic=False):
     """blockMeshDict of a box [0, size] with cells (nx ny nz): walls on
     every side, front and back empty in 2D (one cell deep); periodic: the

@@ -6,6 +6,8 @@ of a makeCase case, run from its folder: writeBed.py mound|bowl."""
 import re
 import sys
 
+import sceneCase
+
 bed = sys.argv[1]
 h = 0.0025/8                     # d/8
 W, H, dz = 0.03, 0.03, h
@@ -85,20 +87,6 @@ for name in ['U', 'p_rgh', 'nut']:
     open(path, 'w').write(text)
 
 # The disks
-path = 'constant/blockProperties'
-text = open(path).read()
-blocksList = ''.join(
-    '    { shape disk; material disk; position (%.10g %.10g 0); angle 0; }\n'
-    % (x, y) for (x, y) in disks)
-start = re.search(r'^blocks\s*\(', text, flags=re.M)
-if not start:
-    sys.exit('writeBed.py: no blocks list in ' + path)
-depth, i = 0, start.end() - 1
-while True:
-    depth += {'(': 1, ')': -1}.get(text[i], 0)
-    i += 1
-    if depth == 0:
-        break
-end = text.index(';', i) + 1
-text = text[:start.start()] + 'blocks\n(\n' + blocksList + ');' + text[end:]
-open(path, 'w').write(text)
+sceneCase.set_list('constant/blockProperties', 'blocks', [
+    '{ shape disk; material disk; position (%.10g %.10g 0); angle 0; }'
+    % (x, y) for (x, y) in disks])

@@ -7,6 +7,8 @@ disks placed about x = X0 (see Allrun)."""
 import re
 import sys
 
+import sceneCase
+
 x0 = float(sys.argv[1])
 W, H = 0.02, 0.02
 h = 0.0025/8
@@ -51,21 +53,9 @@ def wrap(x):
 # one from the right a little later (they strike it and each other)
 disks = [(x0, 0.0014, 0.0), (x0 - 0.0022, 0.006, 0.0),
          (x0 + 0.0016, 0.0105, 0.0)]
-path = 'constant/blockProperties'
-text = open(path).read()
-blocksList = ''.join(
-    '    { shape disk; material disk; position (%.10g %.10g 0); angle 0; }\n'
-    % (wrap(x), y) for (x, y, _) in disks)
-start = re.search(r'^blocks\s*\(', text, flags=re.M)
-depth, i = 0, start.end() - 1
-while True:
-    depth += {'(': 1, ')': -1}.get(text[i], 0)
-    i += 1
-    if depth == 0:
-        break
-end = text.index(';', i) + 1
-text = text[:start.start()] + 'blocks\n(\n' + blocksList + ');' + text[end:]
-open(path, 'w').write(text)
+sceneCase.set_list('constant/blockProperties', 'blocks', [
+    '{ shape disk; material disk; position (%.10g %.10g 0); angle 0; }'
+    % (wrap(x), y) for (x, y, _) in disks])
 
 # Solved to round-off (the two runs' meshes differ by a shift, so their
 # solvers stop at different iterates: at the tutorial's tolerances the
