@@ -21,10 +21,13 @@ repeated alone (-first i -n 1).  A scene is:
   mpirun -np 2 (one scene in four);
 - periodic along x (one scene in three, where the blocks are below a
   quarter of the box: cyclic patches instead of the side walls): the
-  blocks placed against a side wall then straddle the periodic plane.
+  blocks placed against a side wall then straddle the periodic plane;
+- a ridge for a bed (one scene in three: two slopes up to a random apex,
+  a non-convex wall patch whose faces are the contact surface), the pile
+  dropped onto it.
 
 Each run must either end normally after its steps, with every block inside
-the box, finite fields (U, p_rgh of the last time; the block table) and
+the box (and above the ridge), finite fields (U, p_rgh of the last time; the block table) and
 bounded velocities (blocks and mixture below |v0| + 3 g t + 0.5 m/s), or,
 when the scene has an element narrower than one cell, stop before the first
 step with a FatalIOError naming the block and "smaller than one cell".
@@ -136,6 +139,26 @@ class Scene:
             """dx, periodic: to the nearest image"""
             return (dx + 0.5 * Lx) % Lx - 0.5 * Lx if per else dx
 
+        # A ridge for a bed (its own generator too): apex (xa, ha)
+        prng = random.Random('ridge %d %d' % (seed, index))
+        self.ridge = None
+        if prng.random() < 1 / 3:
+            self.ridge = (prng.uniform(0.3, 0.7) * Lx,
+                          prng.uniform(0.05, 0.2) * Ly)
+            xa, ha = self.ridge
+            bx = np.linspace(0, Lx, 4001)
+            by = np.where(bx < xa, ha * bx / xa, ha * (Lx - bx) / (Lx - xa))
+
+        def bed_support(xe):
+            """The lowest centre height of an element at x = xe clear of
+            the bed (by 1e-3 r: the bed sampled at 4001 points)"""
+            if self.ridge is None:
+                return r
+            dx = np.array([gap_x(d) for d in (xe - bx)]) if per else xe - bx
+            near = np.abs(dx) < r
+            return float(np.max(by[near] + np.sqrt(r * r - dx[near] ** 2))
+                         ) + 1e-3 * r
+
         # The pile: drop blocks onto the bed and each other
         placed = []          # element centres and radii placed so far
         blocks = []
@@ -167,7 +190,8 @@ class Scene:
             if hi[0] - lo[0] > Lx or (td and hi[2] - lo[2] > Lz):
                 continue
             # lowest Y: the bed, then every element below
-            Y = max(r - oy for oy in o[:, 1])
+            Y = max(bed_support((X + ok[0]) % Lx if per else X + ok[0])
+                    - ok[1] for ok in o)
             for (c, rc) in placed:
                 for ok in o:
                     dx = gap_x(X + ok[0] - c[0])
@@ -241,12 +265,13 @@ class Scene:
         self.max_dt = 1e-3
 
     def describe(self):
-        return ('%s %s%s%s, %dx%dx%d, %d blocks of %s, %.2g cells/diameter, '
+        return ('%s %s%s%s%s, %dx%dx%d, %d blocks of %s, %.2g cells/diameter, '
                 'ratio %.2g, %d pass%s' % (
                     '3D' if self.three_d else '2D',
                     'LES' if self.les else 'laminar',
                     ', np 2' if self.np > 1 else '',
-                    ', periodic x' if self.periodic else '', *self.cells,
+                    ', periodic x' if self.periodic else '',
+                    ', ridge bed' if self.ridge else '', *self.cells,
                     self.n_blocks, '+'.join(self.shapes), self.cpd,
                     self.ratio, self.passes, 'es' if self.passes > 1 else ''))
 
@@ -313,6 +338,13 @@ def check(scene, o, case):
     if np.any(x < -1e-12) or np.any(x > L + 1e-12):
         p.append('a block centre outside the box: %s' % x[np.any(
             (x < 0) | (x > L), axis=1)][0])
+    if scene.ridge:
+        xa, ha = scene.ridge
+        bed = np.where(x[:, 0] < xa, ha * x[:, 0] / xa,
+                       ha * (L[0] - x[:, 0]) / (L[0] - xa))
+        if np.any(x[:, 1] < bed):
+            p.append('a block centre below the ridge bed: %s'
+                     % x[x[:, 1] < bed][0])
     t = scene.end_time
     bound = scene.v0 + 3 * G * t + 0.5
     vmax = float(np.max(np.linalg.norm(v, axis=1)))
@@ -348,7 +380,8 @@ def run_scene(work, seed, steps, keep, i):
                          s.coupling, three_d=s.three_d,
                          turbulence='LES' if s.les else 'laminar',
                          end_time=s.end_time, delta_t=s.max_dt / 10,
-                         max_delta_t=s.max_dt, np=s.np, periodic=s.periodic)
+                         max_delta_t=s.max_dt, np=s.np, periodic=s.periodic,
+                         ridge=s.ridge)
     sceneCase.mesh(case, s.np)
     o = sceneCase.run(case, np=s.np, timeout=900)
     problems = check(s, o, case)

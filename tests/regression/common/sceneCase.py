@@ -12,7 +12,8 @@ A dictionary is a Python dict (insertion order kept); a value is
 
 write_case(case, scene) writes a closed box (all sides walls; one cell
 deep with empty front and back in 2D; periodic=True: periodic along x, the
-sides x = 0 and x = size cyclic patches left and right) with the fvSchemes
+sides x = 0 and x = size cyclic patches left and right; ridge=(xa, ha):
+the bed a ridge of two slopes up to (xa, ha), patch bed) with the fvSchemes
 and fvSolution of tutorials/validation/settlingDisk; run(case) runs
 blockSettlingFoam and returns an Outcome.
 """
@@ -120,6 +121,45 @@ def block_mesh(size, cells, three_d, periodic=False):
             % (verts, nx, ny, nz, patches))
 
 
+def ridge_mesh(size, cells, three_d, periodic, ridge):
+    """blockMeshDict of the box whose bed is a ridge (xa, ha): two slopes
+    from (0, 0) and (size x, 0) up to (xa, ha), the patch bed (wall); two
+    blocks of hexahedra, the cells of the box shared by x."""
+    x, y, z = size
+    nx, ny, nz = cells
+    xa, ha = ridge
+    nxa = min(nx - 1, max(1, int(round(nx * xa / x))))
+    base = [(0, 0), (xa, ha), (xa, y), (0, y), (x, 0), (x, y)]
+    verts = ' '.join('(%.10g %.10g %.10g)' % (p[0], p[1], zz)
+                     for zz in (0, z) for p in base)
+    blocks = [(0, 1, 2, 3), (1, 4, 5, 2)]
+    hexes = ' '.join('hex (%d %d %d %d %d %d %d %d) (%d %d %d) simpleGrading '
+                     '(1 1 1)' % (b + tuple(i + 6 for i in b) + (n, ny, nz))
+                     for b, n in zip(blocks, (nxa, nx - nxa)))
+
+    def quads(pairs):
+        return ' '.join('(%d %d %d %d)' % (a, b, b + 6, a + 6)
+                        for a, b in pairs)
+    ends = ' '.join('(%d %d %d %d) (%d %d %d %d)' % (
+        b[0], b[3], b[2], b[1], b[0] + 6, b[1] + 6, b[2] + 6, b[3] + 6)
+        for b in blocks)
+    walls = quads([(2, 3), (5, 2)] + ([] if periodic else [(3, 0), (4, 5)]))
+    patches = 'bed { type wall; faces (%s); }\n' % quads([(0, 1), (1, 4)])
+    if three_d:
+        patches += '    walls { type wall; faces (%s %s); }' % (walls, ends)
+    else:
+        patches += ('    walls { type wall; faces (%s); }\n'
+                    '    frontAndBack { type empty; faces (%s); }'
+                    % (walls, ends))
+    if periodic:
+        patches += ('\n    left { type cyclic; neighbourPatch right; '
+                    'faces (%s); }\n'
+                    '    right { type cyclic; neighbourPatch left; '
+                    'faces (%s); }' % (quads([(3, 0)]), quads([(4, 5)])))
+    return ('scale 1;\nvertices (%s);\nblocks ( %s );\nboundary\n(\n'
+            '    %s\n);\n' % (verts, hexes, patches))
+
+
 def write_fields(case, three_d, periodic=False):
     os.makedirs(os.path.join(case, '0'), exist_ok=True)
     empty = '' if three_d else '    frontAndBack { type empty; }\n'
@@ -134,7 +174,7 @@ def write_fields(case, three_d, periodic=False):
              'type zeroGradient;')]:
         foam_file(os.path.join(case, '0', name), cls, name,
                   'dimensions %s;\ninternalField uniform %s;\n'
-                  'boundaryField\n{\n    walls { %s }\n%s}\n'
+                  'boundaryField\n{\n    "(walls|bed)" { %s }\n%s}\n'
                   % (dims, value, wall, empty), '0')
 
 
@@ -149,7 +189,7 @@ LES = {
 def write_case(case, size, cells, block_properties, coupling_properties,
                three_d=False, turbulence='laminar', nu=1e-5, rho=1000,
                g=(0, -9.81, 0), end_time=1e-3, delta_t=1e-4, max_co=0.5,
-               max_delta_t=2e-3, np=1, periodic=False):
+               max_delta_t=2e-3, np=1, periodic=False, ridge=None):
     """A case in folder case (made new): a box of size (x y z) [m] with
     cells (nx ny nz); block_properties and coupling_properties are dicts
     (or, for the input table, the files' text as a str)."""
@@ -158,8 +198,9 @@ def write_case(case, size, cells, block_properties, coupling_properties,
     for sub in ('system', 'constant'):
         os.makedirs(os.path.join(case, sub))
     foam_file(os.path.join(case, 'system', 'blockMeshDict'), 'dictionary',
-              'blockMeshDict', block_mesh(size, cells, three_d, periodic),
-              'system')
+              'blockMeshDict',
+              ridge_mesh(size, cells, three_d, periodic, ridge) if ridge
+              else block_mesh(size, cells, three_d, periodic), 'system')
     foam_file(os.path.join(case, 'system', 'controlDict'), 'dictionary',
               'controlDict', render({
                   'application': 'blockSettlingFoam',
