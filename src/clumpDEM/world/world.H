@@ -3,8 +3,10 @@
   Copyright (C) 2026 the blockSettling authors; GPL-3.0-or-later, see LICENSE
 -------------------------------------------------------------------------------
 Description
-    The DEM world: rigid blocks (clumps of discs/spheres), planar walls, a
-    run-time selected contact law, and the time integration.
+    The DEM world: rigid blocks (clumps of discs/spheres), walls (infinite
+    planes, and the planar faces of curved or non-convex surfaces: wallFace),
+    periodic directions, a run-time selected contact law, and the time
+    integration.
 
     Each block moves as ONE rigid body (sum of its elements' contact forces,
     torques about its centre of mass).  This is the Passively Moving Solid
@@ -55,7 +57,15 @@ Description
     time) restarts it as it was.
 
     Contacts: element-element of different blocks (not two fixed blocks),
-    element-wall.  Neighbour list (Verlet list) of the pairs closer than the
+    element-wall.  Wall faces (evaluateFaces): per element every contact
+    inside a face, and a contact on an edge or vertex only where no face the
+    element touches inside holds its point; a contact moving onto another
+    face of the same surface keeps its history.  Periodic directions
+    (addPeriodic): blocks leaving through a plane come back through the
+    other (after each advance), and the neighbour search adds images of the
+    elements near a plane (half of the sign combinations, so each pair
+    across it is found once; the pair keeps the image's shift).
+    Neighbour list (Verlet list) of the pairs closer than the
     sum of the radii + skin (settings.neighbourSkin x largest radius), built
     O(N) with a cell list and rebuilt when an element has moved more than
     half the skin, and at the start of every advance() (so that the state
