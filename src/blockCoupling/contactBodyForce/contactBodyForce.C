@@ -114,21 +114,21 @@ void Foam::contactBodyForce::update()
         const scalar ax = a & xb;
         const bool periodic = !world_.periodic().empty();
         const scalar rhob = motion_.density(b);
+        const volVectorField& C = mesh_.C();
 
         coverage_.forEachCell
         (
             b,
             [&](const label c, const scalar phi, const point& xc)
             {
-                // periodic: the block's centre as this cell sees it (its
-                // nearest image)
+                // periodic: rhoSolidAx holds rho_b phi_b a_b & r, r from
+                // the block's nearest image to the cell centre (see below)
                 const scalar wc = rhob*phi;
                 rA[c] += wc*a;
                 if (periodic)
                 {
-                    const vector r = motion_.arm(b, xc);
-                    rAx[c] += wc*(a & (xc - r));
-                    fR[c] += wc*(dw ^ r);
+                    rAx[c] += wc*(a & motion_.arm(b, C[c]));
+                    fR[c] += wc*(dw ^ motion_.arm(b, xc));
                 }
                 else
                 {
@@ -144,41 +144,65 @@ void Foam::contactBodyForce::update()
     fRotation_.correctBoundaryConditions();
 
     // Each block's potential form about its own centre (see the header)
-    force_ =
-        -(fvc::snGrad(rhoSolidA_) & mesh_.Cf())
-      + fvc::snGrad(rhoSolidAx_)
-      + (fvc::interpolate(fRotation_) & mesh_.Sf())/mesh_.magSf();
-
-    // Periodic: rhoSolidAx holds each cell's nearest image of the block's
-    // centre; across a cyclic face the neighbour's image is that of the
-    // neighbour's side, which lies a translation s away (s: the matching
-    // face of the other patch less this face). Its share, the gradient of
-    // rhoSolidA & s, is taken out again
-    if (!world_.periodic().empty())
+    if (world_.periodic().empty())
     {
-        const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-        forAll(patches, patchi)
-        {
-            if (!isA<cyclicPolyPatch>(patches[patchi]))
-            {
-                continue;
-            }
-            const cyclicPolyPatch& cp =
-                refCast<const cyclicPolyPatch>(patches[patchi]);
-            const vectorField s
-            (
-                cp.neighbPatch().faceCentres() - cp.faceCentres()
-            );
-            const vectorField aN
-            (
-                rhoSolidA_.boundaryField()[patchi].patchNeighbourField()
-            );
-            const scalarField& delta =
-                mesh_.nonOrthDeltaCoeffs().boundaryField()[patchi];
-            scalarField& f = force_.boundaryFieldRef()[patchi];
-            f -= delta*(aN & s);
-        }
+        force_ =
+            -(fvc::snGrad(rhoSolidA_) & mesh_.Cf())
+          + fvc::snGrad(rhoSolidAx_)
+          + (fvc::interpolate(fRotation_) & mesh_.Sf())/mesh_.magSf();
+        return;
     }
+
+    // Periodic: the same about each cell's nearest image of the block's
+    // centre, x_b = C - r (rhoSolidAx = sum rho_b phi_b a_b & r, which is
+    // continuous across a cyclic face where a_b & x_b is not):
+    //     f_f = -snGrad(rhoSolidAx)
+    //         + delta_f (rhoSolidA_N & (C_N - C_f) - rhoSolidA_P & (C_P - C_f))
+    // with each cell's offset to the face in its own frame (on a cyclic
+    // face the neighbour's from the matching face of the other patch)
+    const surfaceScalarField& delta = mesh_.nonOrthDeltaCoeffs();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const volVectorField& C = mesh_.C();
+    const surfaceVectorField& Cf = mesh_.Cf();
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    surfaceScalarField geometric
+    (
+        IOobject("contactBodyForceGeometric", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedScalar(force_.dimensions(), Zero)
+    );
+    scalarField& gi = geometric.primitiveFieldRef();
+    forAll(own, f)
+    {
+        gi[f] = delta[f]*
+        (
+            (rA[nei[f]] & (C[nei[f]] - Cf[f]))
+          - (rA[own[f]] & (C[own[f]] - Cf[f]))
+        );
+    }
+    forAll(patches, patchi)
+    {
+        const fvPatchVectorField& pA = rhoSolidA_.boundaryField()[patchi];
+        if (!pA.coupled())
+        {
+            continue;
+        }
+        // dP = C_P - C_f; the patch's delta (C_P to C_N, the neighbour
+        // seen across the coupling) gives dN = C_N - C_f = delta + dP
+        const fvPatch& fp = mesh_.boundary()[patchi];
+        const vectorField aN(pA.patchNeighbourField());
+        const vectorField aP(pA.patchInternalField());
+        const vectorField dP(fp.Cn() - Cf.boundaryField()[patchi]);
+        const vectorField dN(fp.delta() + dP);
+        geometric.boundaryFieldRef()[patchi] =
+            delta.boundaryField()[patchi]*((aN & dN) - (aP & dP));
+    }
+
+    force_ =
+        -fvc::snGrad(rhoSolidAx_)
+      + geometric
+      + (fvc::interpolate(fRotation_) & mesh_.Sf())/mesh_.magSf();
 }
 
 

@@ -89,7 +89,8 @@ void clumpDEM::world::addWall(const wall& w)
     {
         throw inputError("wall " + w.name + ": normal " + str(w.normal) + " is not a valid direction");
     }
-    if (settings_.nDim == 2 && std::abs(w.normal.z()) > 1e-12*nn)
+    // (mesh faces and their planes carry round-off out of the plane)
+    if (settings_.nDim == 2 && std::abs(w.normal.z()) > 1e-6*nn)
     {
         throw inputError
         (

@@ -224,7 +224,9 @@ private:
         // Wall faces (evaluateFaces): the overlap of a contact taken (<= 0:
         // a gap), -1e300: not taken (its point is that of another face)
         double faceDelta;
-        // Periodic: j is seen at its position + shift (a periodic image)
+        // Periodic: j is seen at its position + shift (a periodic image);
+        // for a wall face, the element i's image at its position + shift
+        // meets the face
         vector shift;
         // This evaluation (active only): normal (i to j), contact point,
         // the pair group (contactGroups_)
@@ -294,6 +296,12 @@ private:
     void buildFaceGrid(double reach);
     //- Faces near point p (their grid cell), empty if none
     void facesNear(const vector& p, const int*& begin, const int*& end) const;
+    //- The shifts of p's images near the faces: zero, and the periodic
+    //  translations across the planes p is within reach of
+    void faceShifts
+    (
+        const vector& p, double reach, std::vector<vector>& shifts
+    ) const;
 
     //- The contacts of each element with the wall faces near it (header of
     //  wallFace): overlap, normal (faceDelta, n) of every face-wall

@@ -250,6 +250,7 @@ void clumpDEM::world::buildNeighbours()
         neighbours_.push_back(e);
     };
     const vector noShift = vector::Zero();
+    std::vector<vector> shifts;
     if (!faces_.empty()) buildFaceGrid(maxRadius_ + m + skin);
 
     for (int a = 0; a < nSearch; ++a)
@@ -271,23 +272,37 @@ void clumpDEM::world::buildNeighbours()
                     add(i, -1 - w, bi, -1, ri + m, ri + m, noShift);
                 }
             }
-            // The faces near it, in the order of the faces
-            const int* f0;
-            const int* f1;
-            facesNear(pi, f0, f1);
-            const double reach = ri + m + skin;
-            for (const int* f = f0; f != f1; ++f)
+            // The faces near it, in the order of the faces; periodic:
+            // also those near its images across the planes it is near
+            // (the entry's shift: of the element's image)
+            if (!faces_.empty())
             {
-                const wallFace& fc = faces_[*f];
-                const double h = fc.height(pi);
-                if (h < -reach || h > reach) continue;
-                if ((fc.closest(pi).x - pi).squaredNorm() >= reach*reach
-                 && h > 0)
+                faceShifts(pi, cellSize, shifts);
+                const double reach = ri + m + skin;
+                for (const vector& S : shifts)
                 {
-                    continue;
+                    const vector pImage = pi + S;
+                    const int* f0;
+                    const int* f1;
+                    facesNear(pImage, f0, f1);
+                    for (const int* f = f0; f != f1; ++f)
+                    {
+                        const wallFace& fc = faces_[*f];
+                        const double h = fc.height(pImage);
+                        if (h < -reach || h > reach) continue;
+                        if
+                        (
+                            (fc.closest(pImage).x - pImage).squaredNorm()
+                         >= reach*reach
+                         && h > 0
+                        )
+                        {
+                            continue;
+                        }
+                        const int w = faceWall_[*f];
+                        add(i, -1 - w, bi, -1, ri + m, ri + m, S);
+                    }
                 }
-                const int w = faceWall_[*f];
-                add(i, -1 - w, bi, -1, ri + m, ri + m, noShift);
             }
         }
 
@@ -414,6 +429,32 @@ void clumpDEM::world::buildFaceGrid(double reach)
 }
 
 
+void clumpDEM::world::faceShifts
+(
+    const vector& p, double reach, std::vector<vector>& shifts
+) const
+{
+    // No shift, and every combination of the translations that bring p
+    // across the planes it is within reach of (+T near the first plane,
+    // -T near the second)
+    shifts.assign(1, vector::Zero());
+    for (const periodicity& per : periodic_)
+    {
+        const double L = per.translation.norm();
+        const double s = (p - per.origin).dot(per.translation)/L;
+        int sign = 0;
+        if (s < reach) sign = 1;
+        else if (s > L - reach) sign = -1;
+        if (sign == 0) continue;
+        const size_t n = shifts.size();
+        for (size_t k = 0; k < n; ++k)
+        {
+            shifts.push_back(shifts[k] + sign*per.translation);
+        }
+    }
+}
+
+
 void clumpDEM::world::facesNear
 (
     const vector& p, const int*& begin, const int*& end
@@ -463,24 +504,30 @@ void clumpDEM::world::evaluateFaces()
             if (e.i != e0.i || e.j >= 0 || wallFace_[-1 - e.j] < 0) break;
             run.push_back(k);
         }
-        const vector& pi = elementPosition_[e0.i];
         const double ri = elementRadius_[e0.i];
         const double tol = 1e-6*ri;
 
-        // Closest points: inside contacts first, then features by distance
+        // Closest points: inside contacts first, then features by distance.
+        // Each entry sees the face from the element's image (its shift);
+        // points are compared in the element's own frame (x - shift)
         struct candidate { int k; vector x; double dist; bool inside; };
         std::vector<candidate> cs;
         for (const int q : run)
         {
             neighbour& e = neighbours_[q];
             e.faceDelta = notTaken;
+            const vector pi = elementPosition_[e0.i] + e.shift;
             const wallFace& f = faces_[wallFace_[-1 - e.j]];
             const double h = f.height(pi);
             const wallFace::point c = f.closest(pi);
             if (c.inside ? h <= -e.reachI : h <= 0) continue;
             cs.push_back
             (
-                candidate{q, c.x, c.inside ? h : (c.x - pi).norm(), c.inside}
+                candidate
+                {
+                    q, vector(c.x - e.shift),
+                    c.inside ? h : (c.x - pi).norm(), c.inside
+                }
             );
         }
         std::stable_sort
@@ -506,7 +553,11 @@ void clumpDEM::world::evaluateFaces()
                 {
                     const neighbour& et = neighbours_[t];
                     const wallFace& ft = faces_[wallFace_[-1 - et.j]];
-                    if (et.faceDelta > notTaken && ft.contains(c.x, tol))
+                    if
+                    (
+                        et.faceDelta > notTaken
+                     && ft.contains(vector(c.x + et.shift), tol)
+                    )
                     {
                         seen = true;
                         break;
@@ -517,7 +568,9 @@ void clumpDEM::world::evaluateFaces()
             neighbour& e = neighbours_[c.k];
             const wallFace& f = faces_[wallFace_[-1 - e.j]];
             e.faceDelta = e.reachI - c.dist;
-            e.n = c.inside ? vector(-f.normal()) : vector((c.x - pi)/c.dist);
+            e.n = c.inside
+              ? vector(-f.normal())
+              : vector((c.x - elementPosition_[e0.i])/c.dist);
             if (c.inside) taken.push_back(c.k);
             points.push_back(c.x);
         }

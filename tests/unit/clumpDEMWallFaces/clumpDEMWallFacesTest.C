@@ -339,3 +339,73 @@ TEST(clumpDEMWallFaces, elementOverlappingAFaceIsAnInputError)
         EXPECT_NE(m.find("block 0 element 0"), std::string::npos) << m;
     }
 }
+
+
+TEST(clumpDEMWallFaces, facesMeetElementsAcrossAPeriodicPlane)
+{
+    // A plate of 5 elements lying on a floor slides along it through the
+    // periodic plane of a box periodic along x (L = 0.3) twice, its
+    // elements on both sides of the plane on the way: the floor as 10
+    // faces (their images meet the elements across the plane) against the
+    // floor as a plane; the same periodic box through another origin
+    // measures the round-off
+    auto run = [](bool faces, double origin)
+    {
+        const double L = 0.3, depth = 0.02, r = 0.01;
+        world w(withGravity(2, depth));
+        w.addMaterial(makeMaterial(2400, 1e7, 0.25, 0.3, 0.5));
+        w.addShape(shape::named("plate", r, 1.6*r, 5, "pl", 2, depth));
+        w.addPeriodic({vector(origin, 0, 0), vector(L, 0, 0)});
+        if (faces)
+        {
+            for (int i = 0; i < 10; ++i)
+            {
+                w.addWall
+                (
+                    face
+                    (
+                        "f" + std::to_string(i),
+                        {vector(i*L/10, 0, 0), vector((i + 1)*L/10, 0, 0)},
+                        vector(0, 1, 0)
+                    )
+                );
+            }
+        }
+        else
+        {
+            w.addWall({"floor", vector::Zero(), vector(0, 1, 0)});
+        }
+        w.addBlock(0, 0, vector(0.25, 0.0101, 0), identity(), vector(2.0, 0, 0), vector::Zero());
+        w.check();
+        std::vector<vector> path;
+        for (int i = 0; i < 600; ++i)
+        {
+            w.advance(1e-3);
+            path.push_back(w.blockAt(0).x);
+            EXPECT_GE(w.blockAt(0).x.x(), origin);
+            EXPECT_LT(w.blockAt(0).x.x(), origin + L);
+        }
+        return path;
+    };
+    const std::vector<vector> plane = run(false, 0);
+    const std::vector<vector> other = run(false, -0.1);
+    const std::vector<vector> faces = run(true, 0);
+    const double L = 0.3;
+    auto dist = [L](const vector& a, const vector& b)
+    {
+        vector d = a - b;
+        d.x() -= L*std::round(d.x()/L);
+        return d.norm();
+    };
+    double base = 0, worst = 0, lowest = 1;
+    for (size_t i = 0; i < plane.size(); ++i)
+    {
+        base = std::max(base, dist(plane[i], other[i]));
+        worst = std::max(worst, dist(plane[i], faces[i]));
+        lowest = std::min(lowest, faces[i].y());
+    }
+    std::cout << "periodic floor: faces against the plane " << worst
+        << " m, the plane through another origin " << base << " m" << std::endl;
+    EXPECT_LE(worst, std::max(2*base, 1e-12));
+    EXPECT_GT(lowest, 0.0099);  // never sank into the floor
+}
