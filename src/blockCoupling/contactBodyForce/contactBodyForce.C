@@ -97,6 +97,8 @@ void Foam::contactBodyForce::update()
     rAx = Zero;
     fR = Zero;
 
+    const bool periodic = !world_.periodic().empty();
+    const volVectorField& C = mesh_.C();
     for (label b = 0; b < nB; ++b)
     {
         const clumpDEM::world::block& B = world_.blockAt(b);
@@ -112,9 +114,7 @@ void Foam::contactBodyForce::update()
         const vector dw = motion_.solveInertia(motion_.inertia(b), Tc);
         const point xb = toFoam(B.x);
         const scalar ax = a & xb;
-        const bool periodic = !world_.periodic().empty();
         const scalar rhob = motion_.density(b);
-        const volVectorField& C = mesh_.C();
 
         coverage_.forEachCell
         (
@@ -163,7 +163,6 @@ void Foam::contactBodyForce::update()
     const surfaceScalarField& delta = mesh_.nonOrthDeltaCoeffs();
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();
-    const volVectorField& C = mesh_.C();
     const surfaceVectorField& Cf = mesh_.Cf();
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
     surfaceScalarField geometric

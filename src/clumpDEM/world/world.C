@@ -189,6 +189,15 @@ void clumpDEM::world::addPeriodic(const periodicity& p)
 }
 
 
+double clumpDEM::world::wallDistance(int w, const vector& p, double r) const
+{
+    const wall& wl = walls_[w];
+    return wallFace_[w] >= 0
+      ? faces_[wallFace_[w]].distance(p, r)
+      : (p - wl.point).dot(wl.normal);
+}
+
+
 clumpDEM::vector clumpDEM::world::minimumImage(const vector& d) const
 {
     vector r = d;
@@ -461,15 +470,11 @@ void clumpDEM::world::check() const
         for (int wi = 0; wi < int(walls_.size()); ++wi)
         {
             const wall& w = walls_[wi];
-            double d = (p - w.point).dot(w.normal);
-            if (wallFace_[wi] >= 0)
-            {
-                // A face: the distance to its closest point (an element far
-                // behind its plane is on the other side of a non-convex
-                // surface, not in contact)
-                d = faces_[wallFace_[wi]].distance(p, elementRadius_[i]);
-                if (d > 1e299) continue;
-            }
+            // A face: the distance to its closest point (an element far
+            // behind its plane is on the other side of a non-convex
+            // surface, not in contact)
+            const double d = wallDistance(wi, p, elementRadius_[i]);
+            if (d > 1e299) continue;
             if (d < 0 || elementRadius_[i] - d > tol*elementRadius_[i])
             {
                 throw inputError

@@ -391,6 +391,10 @@ public:
     const std::vector<periodicity>& periodic() const { return periodic_; }
     //- d less the periodic translations that bring it nearest to zero
     vector minimumImage(const vector& d) const;
+    //- Distance of p from wall w: from the plane, or from a face
+    //  (wallFace::distance: 1e300 where an element of radius r at p cannot
+    //  touch it)
+    double wallDistance(int w, const vector& p, double r) const;
     int addBlock
     (
         int shapeI, int materialI, const vector& x, const quaternion& q,

@@ -489,6 +489,8 @@ void clumpDEM::world::evaluateFaces()
     const int nn = int(neighbours_.size());
     std::vector<int> run, taken;
     std::vector<vector> points;
+    struct candidate { int k; vector x; double dist; bool inside; };
+    std::vector<candidate> cs;
     for (int k = 0; k < nn; )
     {
         neighbour& e0 = neighbours_[k];
@@ -510,8 +512,7 @@ void clumpDEM::world::evaluateFaces()
         // Closest points: inside contacts first, then features by distance.
         // Each entry sees the face from the element's image (its shift);
         // points are compared in the element's own frame (x - shift)
-        struct candidate { int k; vector x; double dist; bool inside; };
-        std::vector<candidate> cs;
+        cs.clear();
         for (const int q : run)
         {
             neighbour& e = neighbours_[q];

@@ -441,14 +441,9 @@ Foam::scalar Foam::blockSystem::maxOverlap() const
         for (int i = 0; i < static_cast<int>(ea.size()); ++i)
         {
             const clumpDEM::vector ca = w.elementCentre(a, i);
-            for (const clumpDEM::wall& wl : walls_)
+            for (label wi = 0; wi < label(walls_.size()); ++wi)
             {
-                const scalar d =
-                (
-                    wl.polygon.empty()
-                  ? wl.normal.dot(ca - wl.point)
-                  : clumpDEM::wallFace(wl, nDim_).distance(ca, ea[i].radius)
-                );
+                const scalar d = w.wallDistance(wi, ca, ea[i].radius);
                 maxDelta = max(maxDelta, ea[i].radius - d);
             }
         }
