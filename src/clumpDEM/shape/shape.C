@@ -70,10 +70,17 @@ clumpDEM::shape::shape
         }
     }
 
+    // Exact in 2D and for up to 64 spheres; above, the exact integrator's
+    // breakpoints (every triple of spheres) cost too much, and the union is
+    // integrated on lines (about 1e-5)
     const unionIntegrator::moments m =
         nDim_ == 2
       ? unionIntegrator::discs(elements_)
-      : unionIntegrator::spheres(elements_);
+      : (
+            elements_.size() <= exactSpheres
+          ? unionIntegrator::spheres(elements_)
+          : unionIntegrator::spheresOnLines(elements_)
+        );
 
     const double V = m[0];
     const vector c(m[1]/V, m[2]/V, m[3]/V);
@@ -125,7 +132,8 @@ clumpDEM::shape clumpDEM::shape::named
     int n,
     const std::string& name,
     int nDim,
-    double depth
+    double depth,
+    unsigned long seed
 )
 {
     if (!(radius > 0))
@@ -153,9 +161,26 @@ clumpDEM::shape clumpDEM::shape::named
           + " elements (a block with no elements)"
         );
     }
+    if (k->nDim == 3 && nDim == 2)
+    {
+        throw inputError
+        (
+            "shape " + name + ": " + k->name + " is a 3D shape (spheres), and"
+            " this case is 2D; the planar kinds are " + kindNames(0)
+        );
+    }
     const double s = spacing > 0 ? spacing : 2*radius;
     std::vector<element> els;
-    for (const vector& c : k->centres(s, n))
+    std::vector<vector> centres;
+    try
+    {
+        centres = k->centres(s, n, seed);
+    }
+    catch (const inputError& e)
+    {
+        throw inputError("shape " + name + ": " + k->name + ": " + e.what());
+    }
+    for (const vector& c : centres)
     {
         els.push_back({c, radius});
     }
@@ -177,12 +202,15 @@ const clumpDEM::shapeKind* clumpDEM::shape::findKind(const std::string& kind)
 }
 
 
-std::string clumpDEM::shape::kindNames()
+std::string clumpDEM::shape::kindNames(int nDim)
 {
     std::string names;
     for (const shapeKind& k : kinds())
     {
-        names += (names.empty() ? "" : " ") + k.name;
+        if (nDim < 0 || k.nDim == nDim)
+        {
+            names += (names.empty() ? "" : " ") + k.name;
+        }
     }
     return names;
 }

@@ -8,7 +8,8 @@ Description
 
     Volume, centre of mass and inertia are those of the UNION of the elements
     (overlaps counted once), integrated numerically by unionIntegrator to a
-    relative accuracy of ~1e-12 (2D) / ~1e-9 (3D).  On construction the
+    relative accuracy of ~1e-12 (2D) / ~1e-9 (3D, up to exactSpheres = 64
+    spheres; above, on 512 x 512 lines: ~1e-5).  On construction the
     offsets are shifted so that they are relative to the union's centre of
     mass (the block's reference point).
 
@@ -24,8 +25,11 @@ Usage
     Named kinds (the blockProperties shape types other than elements): the
     table shape::kinds(), defined in shapeKinds.C only; each entry gives
     the element centres of its kind from the centre spacing (spacing <= 0
-    means 2 radius, i.e. touching elements) and, for a counted kind, the
-    number of elements.  A new named shape is one entry in that table.
+    means 2 radius, i.e. touching elements), for a counted kind the number
+    of elements (or of elements per edge or leg), and for a seeded kind the
+    seed of its random draw.  Planar kinds (nDim 0) serve 2D and 3D cases;
+    the 3D kinds (cube, tetrapod, xUnit, rock) are refused in a 2D case.
+    A new named shape is one entry in that table.
 \*---------------------------------------------------------------------------*/
 
 #ifndef clumpDEMShape_H
@@ -38,7 +42,7 @@ namespace clumpDEM
 {
 
 //- A named kind of shape: elements of one radius at centres given by the
-//  centre spacing s (> 0) and, if counted, the number of elements n
+//  centre spacing s (> 0), if counted the count n, if seeded the seed
 struct shapeKind
 {
     //- Name (the blockProperties entry type)
@@ -47,14 +51,21 @@ struct shapeKind
     //- Other names accepted for it
     std::vector<std::string> aliases;
 
-    //- Needs the number of elements (blockProperties entry nElements)
+    //- Needs a count (blockProperties entry nElements)
     bool counted;
 
     //- What it is, for messages and documentation
     std::string description;
 
-    //- Element centres in the block frame, in the x-y plane
-    std::vector<vector> (*centres)(double s, int n);
+    //- Element centres in the block frame (in the x-y plane if nDim is 0);
+    //  throws inputError where the parameters give no shape
+    std::vector<vector> (*centres)(double s, int n, unsigned long seed);
+
+    //- 0: planar, for 2D and 3D cases; 3: 3D cases only
+    int nDim = 0;
+
+    //- Drawn at random from a seed (blockProperties entry seed)
+    bool seeded = false;
 };
 
 
@@ -72,6 +83,10 @@ class shape
 
 public:
 
+    //- 3D: the most spheres integrated exactly (unionIntegrator::spheres);
+    //  more are integrated on lines (unionIntegrator::spheresOnLines)
+    static constexpr size_t exactSpheres = 64;
+
     //- Construct; throws inputError (no elements, radius <= 0, 2D z offset)
     shape
     (
@@ -87,11 +102,13 @@ public:
     //- The kind of that name or alias; nullptr if there is none
     static const shapeKind* findKind(const std::string& kind);
 
-    //- The kinds' names, space separated, for messages
-    static std::string kindNames();
+    //- The kinds' names, space separated, for messages; nDim >= 0: only
+    //  the kinds of that nDim (0: the planar ones)
+    static std::string kindNames(int nDim = -1);
 
     //- A shape of a named kind (see kinds()); throws inputError for an
-    //  unknown kind, radius <= 0 or (counted kinds) n < 1
+    //  unknown kind, radius <= 0, (counted kinds) n < 1 or a 3D kind in a
+    //  2D case
     static shape named
     (
         const std::string& kind,
@@ -100,7 +117,8 @@ public:
         int n,
         const std::string& name,
         int nDim = 3,
-        double depth = 1
+        double depth = 1,
+        unsigned long seed = 1
     );
 
     const std::string& name() const { return name_; }

@@ -305,3 +305,92 @@ clumpDEM::unionIntegrator::moments clumpDEM::unionIntegrator::spheres
     }
     return total;
 }
+
+
+clumpDEM::unionIntegrator::moments clumpDEM::unionIntegrator::spheresOnLines
+(
+    const std::vector<element>& els, int n
+)
+{
+    vector lo = els[0].offset, hi = els[0].offset;
+    for (const element& e : els)
+    {
+        lo = lo.cwiseMin(e.offset - vector::Constant(e.radius));
+        hi = hi.cwiseMax(e.offset + vector::Constant(e.radius));
+    }
+    const double hy = (hi.y() - lo.y())/n, hz = (hi.z() - lo.z())/n;
+    const double dA = hy*hz;
+
+    // The spheres by the rows of lines (y index) they reach
+    std::vector<std::vector<int>> rows(n);
+    for (size_t i = 0; i < els.size(); ++i)
+    {
+        const element& e = els[i];
+        const int j0 = std::max(0, int((e.offset.y() - e.radius - lo.y())/hy));
+        const int j1 = std::min(n - 1, int((e.offset.y() + e.radius - lo.y())/hy));
+        for (int j = j0; j <= j1; ++j) rows[j].push_back(int(i));
+    }
+
+    moments m{};
+    std::vector<std::pair<double, double>> chords;
+    for (int j = 0; j < n; ++j)
+    {
+        const double y = lo.y() + (j + 0.5)*hy;
+        for (int k = 0; k < n; ++k)
+        {
+            const double z = lo.z() + (k + 0.5)*hz;
+            chords.clear();
+            for (const int i : rows[j])
+            {
+                const element& e = els[i];
+                const double w2 =
+                    e.radius*e.radius
+                  - (y - e.offset.y())*(y - e.offset.y())
+                  - (z - e.offset.z())*(z - e.offset.z());
+                if (w2 > 0)
+                {
+                    const double w = std::sqrt(w2);
+                    chords.emplace_back(e.offset.x() - w, e.offset.x() + w);
+                }
+            }
+            if (chords.empty()) continue;
+            std::sort(chords.begin(), chords.end());
+
+            // The merged chords' length and x, x^2 moments
+            double L = 0, X = 0, XX = 0;
+            double a = chords[0].first, b = chords[0].second;
+            auto close = [&]()
+            {
+                L += b - a;
+                X += (b*b - a*a)/2;
+                XX += (b*b*b - a*a*a)/3;
+            };
+            for (size_t c = 1; c < chords.size(); ++c)
+            {
+                if (chords[c].first > b)
+                {
+                    close();
+                    a = chords[c].first;
+                    b = chords[c].second;
+                }
+                else
+                {
+                    b = std::max(b, chords[c].second);
+                }
+            }
+            close();
+
+            m[0] += L*dA;
+            m[1] += X*dA;
+            m[2] += y*L*dA;
+            m[3] += z*L*dA;
+            m[4] += XX*dA;
+            m[5] += y*y*L*dA;
+            m[6] += z*z*L*dA;
+            m[7] += y*X*dA;
+            m[8] += z*X*dA;
+            m[9] += y*z*L*dA;
+        }
+    }
+    return m;
+}

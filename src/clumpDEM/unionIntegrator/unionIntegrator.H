@@ -14,6 +14,8 @@ Description
     order doubled until the result changes by less than the tolerance.
     3D: the same in z over the 2D union of the slices' discs, split at
     sphere poles and at the z-extent of every pairwise intersection circle.
+    Many overlapping spheres (STL fills): spheresOnLines, exact along x on
+    a grid of lines.
 
     moments: [0] = V, [1..3] = int x, y, z, [4..9] = int xx, yy, zz, xy, xz, yz
     (2D: per unit depth, z terms zero).
@@ -49,6 +51,18 @@ public:
     static moments spheres
     (
         const std::vector<element>& els, double relTol = 1e-10
+    );
+
+    //- Moments of the union of spheres on n x n lines along x: on each
+    //  line (midpoints of a uniform grid in y, z over the union's box) the
+    //  union of the chords is merged exactly; the y-z integral is the
+    //  midpoint rule.  Cost ~ n^2 times the spheres a line meets, instead
+    //  of the O(N^3) breakpoints of spheres(); relative accuracy about
+    //  (R/(n h))^1.5 for spheres of radius R on grid spacing h (about 1e-5
+    //  at n = 512 for a few dozen spheres across, tests/unit/clumpDEMShapes)
+    static moments spheresOnLines
+    (
+        const std::vector<element>& els, int n = 512
     );
 };
 

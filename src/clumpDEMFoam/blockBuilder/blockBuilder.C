@@ -10,9 +10,13 @@
 #include "unitConversion.H"
 #include "FixedList.H"
 #include "Pstream.H"
+#include "surfaceFill.H"
+#include "OSspecific.H"
 
 #include <algorithm>
 #include <sstream>
+#include <fstream>
+#include <iomanip>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -208,10 +212,92 @@ void Foam::blockBuilder::addMaterials(clumpDEM::world& w)
 }
 
 
-clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
+clumpDEM::shape Foam::blockBuilder::readSurfaceShape(const dictionary& d)
+{
+    const std::string name = d.dictName();
+    if (nDim_ != 3)
+    {
+        FatalIOErrorInFunction(d)
+            << "shape " << name.c_str() << ": type stl fills a surface with"
+            << " spheres, for 3D cases; this case is 2D"
+            << exit(FatalIOError);
+    }
+    const fileName given(d.get<fileName>("file"));
+    fileName file(given);
+    file.expand();
+    if (!file.isAbsolute())
+    {
+        file = fileName(getEnv("FOAM_CASE"))/file;
+    }
+    if (!isFile(file))
+    {
+        FatalIOErrorInFunction(d)
+            << "shape " << name.c_str() << ": file " << given
+            << " not found (" << file << ")" << exit(FatalIOError);
+    }
+    const scalar spacing = positiveEntry(d, "spacing");
+    const scalar maxRadius =
+        d.found("maxRadius") ? positiveEntry(d, "maxRadius") : 0;
+    const scalar scale = d.found("scale") ? positiveEntry(d, "scale") : 1;
+
+    triSurface surf(file);
+    if (scale != 1)
+    {
+        surf.scalePoints(scale);
+    }
+    const surfaceFill fill
+    (
+        surf, spacing, maxRadius,
+        d.name() + " (shape " + name + ", file " + given + ")"
+    );
+
+    clumpDEM::shape sh = callDEM
+    (
+        d, "shape " + name,
+        [&]{ return clumpDEM::shape(name, fill.elements(), nDim_, depth_); }
+    );
+
+    std::ostringstream src;
+    src << "stl " << given.c_str() << ", spacing " << spacing;
+    if (maxRadius > 0) src << ", maxRadius " << maxRadius;
+    if (scale != 1) src << ", scale " << scale;
+    shapeSource_.push_back(src.str());
+    surfaceVolume_.push_back(fill.surfaceVolume());
+
+    Info<< "blockBuilder: shape " << name.c_str() << ": "
+        << sh.elements().size() << " spheres from " << given
+        << " (lattice " << spacing << ", " << fill.nLattice()
+        << " points): union volume " << sh.volume() << ", surface volume "
+        << fill.surfaceVolume() << " ("
+        << 100*(sh.volume()/fill.surfaceVolume() - 1) << " %)" << endl;
+    return sh;
+}
+
+
+clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d)
 {
     const std::string name = d.dictName();
     const word type = d.get<word>("type");
+
+    if (type == "stl")
+    {
+        return readSurfaceShape(d);
+    }
+
+    // The report's source line of the other types
+    {
+        std::ostringstream src;
+        src << type.c_str();
+        for (const char* key : {"nElements", "radius", "spacing", "seed"})
+        {
+            if (d.found(key))
+            {
+                src << ", " << key << ' ' << d.get<scalar>(key);
+            }
+        }
+        shapeSource_.push_back(src.str());
+        surfaceVolume_.push_back(-1);
+    }
 
     if (type == "elements")
     {
@@ -256,7 +342,7 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
         FatalIOErrorInFunction(d)
             << "shape " << name.c_str() << ": unknown type " << type
             << "; known shapes: " << clumpDEM::shape::kindNames().c_str()
-            << " elements" << exit(FatalIOError);
+            << " elements stl" << exit(FatalIOError);
     }
 
     const scalar radius = d.get<scalar>("radius");
@@ -273,6 +359,17 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
                 << exit(FatalIOError);
         }
     }
+    label seed = 1;
+    if (kind->seeded)
+    {
+        seed = d.getOrDefault<label>("seed", 1);
+        if (seed < 0)
+        {
+            FatalIOErrorInFunction(d)
+                << "shape " << name.c_str() << ": seed " << seed
+                << " must be >= 0" << exit(FatalIOError);
+        }
+    }
     return callDEM
     (
         d, "shape " + name,
@@ -280,7 +377,8 @@ clumpDEM::shape Foam::blockBuilder::readShape(const dictionary& d) const
         {
             return clumpDEM::shape::named
             (
-                type, radius, spacing, nElements, name, nDim_, depth_
+                type, radius, spacing, nElements, name, nDim_, depth_,
+                static_cast<unsigned long>(seed)
             );
         }
     );
@@ -866,3 +964,68 @@ void Foam::blockBuilder::build
 
 
 // ************************************************************************* //
+
+
+void Foam::blockBuilder::writeShapes
+(
+    const clumpDEM::world& w,
+    const fileName& dir
+) const
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+    mkDir(dir);
+
+    for (size_t i = 0; i < shapeList_.size(); ++i)
+    {
+        const clumpDEM::shape& sh = shapeList_[i];
+        std::ofstream os(dir/(sh.name() + ".dat"));
+        os << std::setprecision(10);
+        const std::string vUnit = nDim_ == 2 ? "m3 (area x depth)" : "m3";
+        os  << "# shape " << sh.name() << ": " << shapeSource_[i] << '\n'
+            << "# nDim " << nDim_ << ", elements " << sh.elements().size()
+            << '\n'
+            << "# volume " << sh.volume() << ' ' << vUnit
+            << " (the union of the elements, what the flow sees)\n";
+        if (surfaceVolume_[i] > 0)
+        {
+            os  << "# surfaceVolume " << surfaceVolume_[i] << " m3 (union "
+                << 100*(sh.volume()/surfaceVolume_[i] - 1) << " %)\n";
+        }
+        const clumpDEM::vector& c = sh.originalCentre();
+        const clumpDEM::tensor& J = sh.inertiaPerDensity();
+        os  << "# centre " << c.x() << ' ' << c.y() << ' ' << c.z()
+            << " (of the union, in the given coordinates; the elements below"
+            << " are about it)\n"
+            << "# boundingRadius " << sh.boundingRadius() << " m\n"
+            << "# inertiaPerDensity xx yy zz xy xz yz " << J(0, 0) << ' '
+            << J(1, 1) << ' ' << J(2, 2) << ' ' << J(0, 1) << ' '
+            << J(0, 2) << ' ' << J(1, 2) << " m5\n";
+
+        // Mass and inertia with each material that blocks of it use
+        std::vector<int> used;
+        for (int b = 0; b < w.nBlocks(); ++b)
+        {
+            if (w.shapeOf(b).name() != sh.name()) continue;
+            const int m = w.blockAt(b).materialI;
+            if (std::find(used.begin(), used.end(), m) == used.end())
+            {
+                used.push_back(m);
+                const clumpDEM::material& mat = w.materialOf(b);
+                os  << "# material " << mat.name << " (density "
+                    << mat.density << "): mass " << mat.density*sh.volume()
+                    << " kg, inertia xx yy zz " << mat.density*J(0, 0)
+                    << ' ' << mat.density*J(1, 1) << ' '
+                    << mat.density*J(2, 2) << " kg m2\n";
+            }
+        }
+        os << "# x y z radius\n";
+        for (const clumpDEM::element& e : sh.elements())
+        {
+            os  << e.offset.x() << ' ' << e.offset.y() << ' ' << e.offset.z()
+                << ' ' << e.radius << '\n';
+        }
+    }
+}

@@ -135,12 +135,26 @@ Usage
     (*) at least one of blocks and generate; blocks (); alone is a flow
     without blocks.
 
-    Shape entries: type is elements (its own list of (x y z radius)) or a
-    named kind of the core's table clumpDEM::shape::kinds()
-    (src/clumpDEM/shape/shapeKinds.C, one entry per kind with its
-    description; the error message of an unknown type lists them), with
-    radius, optional spacing (centre distance, default 2 radius: touching)
-    and, for the counted kinds (plate), nElements.
+    Shape entries: type is elements (its own list of (x y z radius)), stl
+    (3D: a closed surface filled with spheres, surfaceFill.H: file,
+    spacing, optional maxRadius and scale) or a named kind of the core's
+    table clumpDEM::shape::kinds() (src/clumpDEM/shape/shapeKinds.C, one
+    entry per kind with its description; the error message of an unknown
+    type lists them), with radius, optional spacing (centre distance,
+    default 2 radius: touching), for the counted kinds nElements (plate:
+    elements; cube: per edge; tetrapod: per leg; xUnit: per arm; rock:
+    spheres) and for rock an optional seed (default 1).  The 3D kinds:
+    \verbatim
+        cubeUnit  { type cube;     radius 0.01; spacing 0.015; nElements 3; }
+        tetrapod  { type tetrapod; radius 0.01; spacing 0.015; nElements 3; }
+        xUnit     { type xUnit;    radius 0.01; spacing 0.015; nElements 2; }
+        rock      { type rock;     radius 0.01; spacing 0.012; nElements 20;
+                    seed 4; }
+        fromCAD   { type stl; file "constant/triSurface/unit.stl";
+                    spacing 0.01; }
+    \endverbatim
+    At the start the solver writes postProcessing/blockShapes/<shape>.dat
+    for every shape (writeShapes).
 
 SourceFiles
     blockBuilder.C
@@ -197,6 +211,11 @@ class blockBuilder
 
         //- The shapes (index as in the world) and walls added
         std::vector<clumpDEM::shape> shapeList_;
+
+        //- Per shape: what it was built from (for the shape report), and
+        //- the volume of its surface (stl; -1 for the others)
+        std::vector<std::string> shapeSource_;
+        std::vector<scalar> surfaceVolume_;
         std::vector<clumpDEM::wall> walls_;
 
         //- Name of each block, for messages
@@ -211,8 +230,12 @@ class blockBuilder
         //- Read the shapes into the world
         void addShapes(clumpDEM::world& w);
 
-        //- Construct one shape from its dictionary
-        clumpDEM::shape readShape(const dictionary& d) const;
+        //- Construct one shape from its dictionary (appends its source
+        //- and surface volume)
+        clumpDEM::shape readShape(const dictionary& d);
+
+        //- A shape filled from a closed STL surface (type stl, surfaceFill)
+        clumpDEM::shape readSurfaceShape(const dictionary& d);
 
         //- Index of the named shape/material, FatalIOError if unknown
         label lookupIndex
@@ -289,6 +312,13 @@ public:
 
         //- The walls added to the world
         const std::vector<clumpDEM::wall>& walls() const { return walls_; }
+
+        //- Write the shape report into dir (master only): per shape
+        //- <name>.dat, its source, union volume, centre, inertia, the mass
+        //- and inertia with each material its blocks use, the surface's
+        //- volume (stl) and the element list (x y z radius, about the
+        //- centre of mass); tools/shapePicture.py draws them
+        void writeShapes(const clumpDEM::world& w, const fileName& dir) const;
 
         //- Name of each block (blocks[i], generate[j])
         const std::vector<std::string>& blockNames() const

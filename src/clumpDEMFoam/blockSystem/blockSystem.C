@@ -365,6 +365,10 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
             << dict_.name() << " lists no walls" << endl;
     }
     blockNames_ = builder.blockNames();
+    builder.writeShapes
+    (
+        *world_, mesh_.time().globalPath()/"postProcessing"/"blockShapes"
+    );
 
     restarted_ = readState();
     const bool restarted = restarted_;

@@ -20,12 +20,16 @@ Description
 #include "OSspecific.H"
 #include "IStringStream.H"
 #include "error.H"
+#include "surfaceFill.H"
+#include "triSurface.H"
+#include "mathematicalConstants.H"
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <cmath>
 #include <memory>
+#include <iomanip>
 #include <string>
 
 using namespace Foam;
@@ -589,3 +593,267 @@ TEST(clumpDEMFoamBuilder, vtkWriterWritesTheElementsAndTheSeries)
 
 
 // ************************************************************************* //
+
+
+// ---------------------------------------------------------------------------
+// Shapes from STL surfaces (type stl, surfaceFill) and the shape report
+
+namespace
+{
+
+typedef FixedList<vector, 3> stlTriangle;
+
+//- An ASCII STL of the triangles
+void writeStl(const fileName& f, const std::vector<stlTriangle>& tris)
+{
+    std::ofstream os(f);
+    os << std::setprecision(17) << "solid test\n";
+    for (const stlTriangle& t : tris)
+    {
+        const vector n = normalised((t[1] - t[0]) ^ (t[2] - t[0]));
+        os << "facet normal " << n.x() << ' ' << n.y() << ' ' << n.z()
+           << "\n outer loop\n";
+        for (const vector& p : t)
+        {
+            os << "  vertex " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+        }
+        os << " endloop\nendfacet\n";
+    }
+    os << "endsolid test\n";
+}
+
+//- The 12 triangles of the cube [0, a]^3, outward
+std::vector<stlTriangle> cubeTriangles(const scalar a)
+{
+    std::vector<stlTriangle> t;
+    auto quad = [&t](vector p0, vector p1, vector p2, vector p3)
+    {
+        t.push_back(stlTriangle({p0, p1, p2}));
+        t.push_back(stlTriangle({p0, p2, p3}));
+    };
+    const vector o(0, 0, 0), x(a, 0, 0), y(0, a, 0), z(0, 0, a);
+    quad(o, y, x + y, x);                   // z = 0, normal -z
+    quad(z, x + z, x + y + z, y + z);       // z = a, +z
+    quad(o, x, x + z, z);                   // y = 0, -y
+    quad(y, y + z, x + y + z, x + y);       // y = a, +y
+    quad(o, z, y + z, y);                   // x = 0, -x
+    quad(x, x + y, x + y + z, x + z);       // x = a, +x
+    return t;
+}
+
+//- A sphere of radius R about c: the icosahedron subdivided k times,
+//  projected onto the sphere, outward
+std::vector<stlTriangle> sphereTriangles(const vector& c, const scalar R, int k)
+{
+    const scalar p = (1 + std::sqrt(5.0))/2;
+    std::vector<vector> v
+    {
+        {-1, p, 0}, {1, p, 0}, {-1, -p, 0}, {1, -p, 0},
+        {0, -1, p}, {0, 1, p}, {0, -1, -p}, {0, 1, -p},
+        {p, 0, -1}, {p, 0, 1}, {-p, 0, -1}, {-p, 0, 1}
+    };
+    const int f[20][3] =
+    {
+        {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
+        {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+        {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
+        {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}
+    };
+    std::vector<stlTriangle> t;
+    for (const auto& fi : f)
+    {
+        t.push_back(stlTriangle({normalised(v[fi[0]]), normalised(v[fi[1]]), normalised(v[fi[2]])}));
+    }
+    for (int level = 0; level < k; ++level)
+    {
+        std::vector<stlTriangle> next;
+        for (const stlTriangle& s : t)
+        {
+            const vector a = normalised(s[0] + s[1]);
+            const vector b = normalised(s[1] + s[2]);
+            const vector d = normalised(s[2] + s[0]);
+            next.push_back(stlTriangle({s[0], a, d}));
+            next.push_back(stlTriangle({a, s[1], b}));
+            next.push_back(stlTriangle({d, b, s[2]}));
+            next.push_back(stlTriangle({a, b, d}));
+        }
+        t.swap(next);
+    }
+    for (stlTriangle& s : t)
+    {
+        for (vector& q : s) q = c + R*q;
+    }
+    return t;
+}
+
+//- A 3D text with one shape of the given entries and one block of it
+std::string stlCase(const std::string& shapeEntries, const vector& at)
+{
+    std::ostringstream os;
+    os  << "dem { contactModel linearSpringDashpot; youngsModulusScale 1e-3;"
+        << " stepFraction 0.02; }"
+        << " materials { concrete { density 2300; youngsModulus 3e10;"
+        << " poissonRatio 0.2; friction 0.5; restitution 0.5; } }"
+        << " shapes { unit { " << shapeEntries << " } }"
+        << " blocks ({ shape unit; material concrete; position ("
+        << at.x() << ' ' << at.y() << ' ' << at.z() << "); });";
+    return os.str();
+}
+
+std::string error3D(const std::string& text)
+{
+    FatalIOError.throwExceptions();
+    FatalError.throwExceptions();
+    try
+    {
+        build3D(text);
+    }
+    catch (const Foam::error& e)
+    {
+        return e.message();
+    }
+    return "";
+}
+
+} // End anonymous namespace
+
+
+// The fill of a cube and of a sphere given as STL: the union lies inside
+// the surface, its volume approaches the surface's as the lattice is
+// refined, its centre is the solid's and its inertia per volume the
+// solid's (to the fill's resolution)
+TEST(clumpDEMFoamBuilder, stlFillOfACubeAndASphere)
+{
+    const fileName dir("clumpDEMFoamBuilderStl");
+    rmDir(dir);
+    mkDir(dir);
+    const scalar a = 0.1;
+    writeStl(dir/"cube.stl", cubeTriangles(a));
+    const vector c0(0.3, 0.4, 0.5);
+    const scalar R = 0.05;
+    const std::vector<stlTriangle> sphere = sphereTriangles(c0, R, 4);
+    writeStl(dir/"sphere.stl", sphere);
+    const fileName root(cwd()/dir);
+
+    // Cube: volume deficit per lattice spacing, falling with refinement
+    std::vector<scalar> deficit;
+    for (const scalar n : {5, 10, 20})
+    {
+        const built r = build3D
+        (
+            stlCase("type stl; file \"" + root/"cube.stl" + "\"; spacing "
+                + std::to_string(a/n) + ";", vector(0.5, 0.5, 0.5))
+        );
+        const clumpDEM::shape& s = r.w->shapeOf(0);
+        deficit.push_back(1 - s.volume()/(a*a*a));
+        // Its centre: the cube's (the lattice is centred on it)
+        EXPECT_LT((s.originalCentre() - clumpDEM::vector(a/2, a/2, a/2)).norm(), 1e-6*a);
+        // Every sphere inside the cube
+        for (const clumpDEM::element& e : s.elements())
+        {
+            const clumpDEM::vector p = e.offset + s.originalCentre();
+            EXPECT_GE(p.minCoeff() - e.radius, -1e-6*a);
+            EXPECT_LE(p.maxCoeff() + e.radius, a*(1 + 1e-6));
+        }
+        // Inertia per volume against the solid cube's a^2/6
+        const scalar I = s.inertiaPerDensity()(0, 0)/s.volume();
+        EXPECT_NEAR(I/(a*a/6), 1, 2*deficit.back()) << n;
+        Info<< "cube at a/" << n << ": " << s.elements().size()
+            << " spheres, union volume deficit " << deficit.back()
+            << ", inertia/volume " << I/(a*a/6) << " of the cube's" << endl;
+    }
+    EXPECT_GT(deficit[0], 0);
+    EXPECT_LT(deficit[1], deficit[0]);
+    EXPECT_LT(deficit[2], deficit[1]);
+    EXPECT_LT(deficit[2], 0.1);
+
+    // Sphere: the union against the polyhedron's own volume
+    std::vector<scalar> sphereDeficit;
+    for (const scalar n : {6, 12})
+    {
+        const built r = build3D
+        (
+            stlCase("type stl; file \"" + root/"sphere.stl" + "\"; spacing "
+                + std::to_string(2*R/n) + ";", vector(0.5, 0.5, 0.5))
+        );
+        const clumpDEM::shape& s = r.w->shapeOf(0);
+        triSurface surf(root/"sphere.stl");
+        const scalar Vs = surfaceFill::enclosedVolume(surf);
+        EXPECT_NEAR(Vs, 4.0/3.0*constant::mathematical::pi*R*R*R, 0.01*Vs);
+        sphereDeficit.push_back(1 - s.volume()/Vs);
+        EXPECT_LT((s.originalCentre() - clumpDEM::vector(c0.x(), c0.y(), c0.z())).norm(), 0.02*R);
+        const scalar I = s.inertiaPerDensity()(2, 2)/s.volume();
+        EXPECT_NEAR(I/(0.4*R*R), 1, 2*sphereDeficit.back()) << n;
+        Info<< "sphere at d/" << n << ": " << s.elements().size()
+            << " spheres, union volume deficit " << sphereDeficit.back()
+            << ", inertia/volume " << I/(0.4*R*R) << " of the sphere's" << endl;
+    }
+    EXPECT_GT(sphereDeficit[0], 0);
+    EXPECT_LT(sphereDeficit[1], sphereDeficit[0]);
+
+    // The report: the source, the surface's volume and the element list
+    {
+        const built r = build3D
+        (
+            stlCase("type stl; file \"" + root/"cube.stl" + "\"; spacing "
+                + std::to_string(a/5) + ";", vector(0.5, 0.5, 0.5))
+        );
+        r.b->writeShapes(*r.w, dir/"report");
+        const std::string text = fileText(dir/"report"/"unit.dat");
+        EXPECT_NE(text.find("# shape unit: stl"), std::string::npos) << text;
+        const size_t at = text.find("# surfaceVolume ");
+        ASSERT_NE(at, std::string::npos) << text;
+        EXPECT_NEAR(std::stod(text.substr(at + 16)), a*a*a, 1e-6*a*a*a) << text;
+        EXPECT_NE(text.find("# material concrete (density 2300): mass"), std::string::npos) << text;
+        std::istringstream is(text);
+        std::string line;
+        label nRows = 0;
+        while (std::getline(is, line))
+        {
+            nRows += (!line.empty() && line[0] != '#');
+        }
+        EXPECT_EQ(nRows, label(r.w->shapeOf(0).elements().size()));
+    }
+
+    // Bad surfaces: open, inside out, in a 2D case, a missing file
+    std::vector<stlTriangle> open(cubeTriangles(a));
+    open.pop_back();
+    writeStl(dir/"open.stl", open);
+    std::vector<stlTriangle> inverted(cubeTriangles(a));
+    for (stlTriangle& t : inverted) std::swap(t[1], t[2]);
+    writeStl(dir/"inverted.stl", inverted);
+    const std::string eOpen = error3D(stlCase("type stl; file \"" + root/"open.stl" + "\"; spacing 0.02;", vector(0.5, 0.5, 0.5)));
+    EXPECT_NE(eOpen.find("not closed"), std::string::npos) << eOpen;
+    EXPECT_NE(eOpen.find("open.stl"), std::string::npos) << eOpen;
+    const std::string eInv = error3D(stlCase("type stl; file \"" + root/"inverted.stl" + "\"; spacing 0.02;", vector(0.5, 0.5, 0.5)));
+    EXPECT_NE(eInv.find("normals point inwards"), std::string::npos) << eInv;
+    const std::string eMissing = error3D(stlCase("type stl; file \"" + root/"none.stl" + "\"; spacing 0.02;", vector(0.5, 0.5, 0.5)));
+    EXPECT_NE(eMissing.find("not found"), std::string::npos) << eMissing;
+    const std::string e2D = errorOf("shapes { plate4 { type stl; file \"" + root/"cube.stl" + "\"; spacing 0.02; } }"
+        "blocks ({ shape plate4; material concrete; position (0.5 0.5 0); });");
+    EXPECT_NE(e2D.find("for 3D cases"), std::string::npos) << e2D;
+    rmDir(dir);
+}
+
+
+// The 3D named shapes through blockProperties: a tetrapod and a seeded rock
+TEST(clumpDEMFoamBuilder, armourUnitsFromBlockProperties)
+{
+    const built r = build3D
+    (
+        "dem { contactModel linearSpringDashpot; youngsModulusScale 1e-3; stepFraction 0.02; }"
+        " materials { concrete { density 2300; youngsModulus 3e10; poissonRatio 0.2;"
+        " friction 0.5; restitution 0.5; } }"
+        " shapes { tp { type tetrapod; radius 0.01; spacing 0.015; nElements 3; }"
+        "          rk { type rock; radius 0.01; spacing 0.012; nElements 12; seed 3; } }"
+        " blocks ({ shape tp; material concrete; position (0.3 0.3 0.3); }"
+        "         { shape rk; material concrete; position (0.7 0.7 0.7); });"
+    );
+    EXPECT_EQ(r.w->shapeOf(0).elements().size(), 13u);
+    EXPECT_EQ(r.w->shapeOf(1).elements().size(), 12u);
+    const clumpDEM::shape again = clumpDEM::shape::named("rock", 0.01, 0.012, 12, "rk", 3, 1, 3);
+    EXPECT_EQ((again.elements()[5].offset - r.w->shapeOf(1).elements()[5].offset).norm(), 0);
+    const std::string e = errorOf("shapes { plate4 { type tetrapod; radius 0.005; nElements 2; } }"
+        "blocks ({ shape plate4; material concrete; position (0.5 0.5 0); });");
+    EXPECT_NE(e.find("is a 3D shape"), std::string::npos) << e;
+}

@@ -7,6 +7,7 @@
 #include "clumpDEMTestTools.H"
 #include "unionIntegrator.H"
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 using namespace clumpDEMTest;
 
@@ -172,8 +173,8 @@ TEST(clumpDEMShapes, namedShapesComeFromTheTable)
     for (const shapeKind& k : shape::kinds())
     {
         const int n = k.counted ? 3 : 0;
-        const shape s = shape::named(k.name, 0.01, 0.03, n, "s", 2, 1);
-        EXPECT_EQ(s.elements().size(), k.centres(0.03, n).size()) << k.name;
+        const shape s = shape::named(k.name, 0.01, 0.03, n, "s", k.nDim == 3 ? 3 : 2, 1);
+        EXPECT_EQ(s.elements().size(), k.centres(0.03, n, 1).size()) << k.name;
         EXPECT_FALSE(k.description.empty()) << k.name;
         EXPECT_EQ(shape::findKind(k.name), &k);
         for (const std::string& alias : k.aliases)
@@ -192,4 +193,220 @@ TEST(clumpDEMShapes, namedShapesComeFromTheTable)
     {
         EXPECT_NE(std::string(e.what()).find(names), std::string::npos) << e.what();
     }
+}
+
+
+// ---------------------------------------------------------------------------
+// 3D named shapes (issue 20): armour units as clumps of spheres
+
+namespace
+{
+
+double sqr(const double x) { return x*x; }
+
+//- Volume of the lens of two spheres of radius r whose centres are d apart
+double sphereLens(double r, double d)
+{
+    return d < 2*r ? pi*(4*r + d)*sqr(2*r - d)/12 : 0;
+}
+
+//- Volume, centre and inertia per density of a union of spheres by the
+//  midpoint rule on an n^3 grid over its box: a method independent of
+//  unionIntegrator, accurate to about the surface's share of one voxel
+struct voxelMoments
+{
+    double V = 0;
+    vector c = vector::Zero();
+    tensor I = tensor::Zero();
+
+    voxelMoments(const std::vector<element>& els, int n)
+    {
+        vector lo = els[0].offset, hi = els[0].offset;
+        for (const element& e : els)
+        {
+            lo = lo.cwiseMin(e.offset - vector::Constant(e.radius));
+            hi = hi.cwiseMax(e.offset + vector::Constant(e.radius));
+        }
+        const vector h = (hi - lo)/n;
+        const double dV = h.prod();
+        double S[10] = {0};
+        for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+        {
+            const vector p = lo + vector((i + 0.5)*h.x(), (j + 0.5)*h.y(), (k + 0.5)*h.z());
+            bool in = false;
+            for (const element& e : els)
+            {
+                if ((p - e.offset).squaredNorm() < sqr(e.radius)) { in = true; break; }
+            }
+            if (!in) continue;
+            S[0] += 1;
+            for (int a = 0; a < 3; ++a) S[1 + a] += p[a];
+            S[4] += p.x()*p.x(); S[5] += p.y()*p.y(); S[6] += p.z()*p.z();
+            S[7] += p.x()*p.y(); S[8] += p.x()*p.z(); S[9] += p.y()*p.z();
+        }
+        V = S[0]*dV;
+        c = vector(S[1], S[2], S[3])*dV/V;
+        const double xx = S[4]*dV - V*c.x()*c.x(), yy = S[5]*dV - V*c.y()*c.y();
+        const double zz = S[6]*dV - V*c.z()*c.z(), xy = S[7]*dV - V*c.x()*c.y();
+        const double xz = S[8]*dV - V*c.x()*c.z(), yz = S[9]*dV - V*c.y()*c.z();
+        I << yy + zz, -xy, -xz, -xy, xx + zz, -yz, -xz, -yz, xx + yy;
+    }
+};
+
+//- Inertia per density about the origin of touching (disjoint) spheres
+tensor disjointInertia(const std::vector<element>& els)
+{
+    tensor I = tensor::Zero();
+    for (const element& e : els)
+    {
+        const double m = 4.0/3.0*pi*std::pow(e.radius, 3);
+        const vector& r = e.offset;
+        I += m*(0.4*sqr(e.radius)*tensor::Identity()
+          + r.squaredNorm()*tensor::Identity() - r*r.transpose());
+    }
+    return I;
+}
+
+//- |A - B| (max entry) relative to the largest diagonal entry of B
+double relDiff(const tensor& A, const tensor& B)
+{
+    return (A - B).cwiseAbs().maxCoeff()/B.diagonal().maxCoeff();
+}
+
+}
+
+
+// Touching spheres (spacing 2 r): the union is the sum of the spheres, whose
+// volume and inertia are exact; the element counts follow the definitions
+TEST(clumpDEMShapes, armourUnitsOfTouchingSpheres)
+{
+    const double r = 0.05;
+    const double Vs = 4.0/3.0*pi*r*r*r;
+    struct unit { const char* kind; int n; size_t elements; };
+    for (const unit& u : {unit{"cube", 3, 27}, unit{"tetrapod", 2, 9}, unit{"xUnit", 2, 13}})
+    {
+        const shape s = shape::named(u.kind, r, 0, u.n, u.kind, 3, 1);
+        ASSERT_EQ(s.elements().size(), u.elements) << u.kind;
+        EXPECT_NEAR(s.volume(), u.elements*Vs, 1e-8*s.volume()) << u.kind;
+        // The elements are shifted to the centre of mass: the mean offset is 0
+        vector mean = vector::Zero();
+        for (const element& e : s.elements()) mean += e.offset/double(u.elements);
+        EXPECT_LT(mean.norm(), 1e-12) << u.kind;
+        EXPECT_LT(relDiff(s.inertiaPerDensity(), disjointInertia(s.elements())), 1e-8) << u.kind;
+    }
+
+    // Cube: the lattice's corners are spacing (n - 1) apart along each axis
+    const shape c = shape::named("cube", r, 0, 3, "c", 3, 1);
+    EXPECT_NEAR(c.boundingRadius(), std::sqrt(3.0)*2*r + r, 1e-12);
+    // Tetrapod: the legs are 109.47 deg apart
+    const shape t = shape::named("tetrapod", r, 0, 1, "t", 3, 1);
+    const vector a = t.elements()[1].offset - t.elements()[0].offset;
+    const vector b = t.elements()[2].offset - t.elements()[0].offset;
+    EXPECT_NEAR(std::acos(a.dot(b)/(a.norm()*b.norm()))*180/pi, 109.4712206, 1e-6);
+}
+
+
+// Overlapping spheres (spacing 1.5 r): neighbours overlap in lenses, no
+// three spheres share a point, so the union volume is n V_s - pairs V_lens;
+// centre and inertia against an independent voxel integration (0.5 %)
+TEST(clumpDEMShapes, armourUnitsOfOverlappingSpheres)
+{
+    const double r = 0.05, s = 1.5*r;
+    const double Vs = 4.0/3.0*pi*r*r*r, lens = sphereLens(r, s);
+    struct unit { const char* kind; int n; int spheres; int pairs; };
+    for (const unit& u : {unit{"cube", 2, 8, 12}, unit{"tetrapod", 2, 9, 8}, unit{"xUnit", 1, 7, 6}})
+    {
+        const shape sh = shape::named(u.kind, r, s, u.n, u.kind, 3, 1);
+        ASSERT_EQ(int(sh.elements().size()), u.spheres) << u.kind;
+        EXPECT_NEAR(sh.volume(), u.spheres*Vs - u.pairs*lens, 1e-8*sh.volume()) << u.kind;
+        const voxelMoments vox(sh.elements(), 160);
+        EXPECT_NEAR(vox.V, sh.volume(), 5e-3*sh.volume()) << u.kind;
+        EXPECT_LT(vox.c.norm(), 5e-3*r) << u.kind;
+        EXPECT_LT(relDiff(sh.inertiaPerDensity(), vox.I), 5e-3) << u.kind;
+    }
+}
+
+
+// The rock: drawn from its seed (the same seed, the same rock; another seed,
+// another rock), its centres at least spacing apart, its mass properties
+// those of the union (voxel check at 0.5 %)
+TEST(clumpDEMShapes, rockFromItsSeed)
+{
+    const double r = 0.05, s = 1.2*r;
+    const shape a = shape::named("rock", r, s, 20, "rockA", 3, 1, 7);
+    const shape b = shape::named("rock", r, s, 20, "rockB", 3, 1, 7);
+    const shape c = shape::named("rock", r, s, 20, "rockC", 3, 1, 8);
+    ASSERT_EQ(a.elements().size(), 20u);
+    ASSERT_EQ(c.elements().size(), 20u);
+    double maxDiffSame = 0, maxDiffOther = 0;
+    for (size_t i = 0; i < 20; ++i)
+    {
+        maxDiffSame = std::max(maxDiffSame, (a.elements()[i].offset - b.elements()[i].offset).norm());
+        maxDiffOther = std::max(maxDiffOther, (a.elements()[i].offset - c.elements()[i].offset).norm());
+        for (size_t j = 0; j < i; ++j)
+        {
+            EXPECT_GE((a.elements()[i].offset - a.elements()[j].offset).norm(), s*(1 - 1e-12));
+        }
+    }
+    EXPECT_EQ(maxDiffSame, 0);
+    EXPECT_GT(maxDiffOther, r);
+    EXPECT_GT(a.volume(), 0);
+    EXPECT_LT(a.volume(), 20*4.0/3.0*pi*r*r*r);
+    const voxelMoments vox(a.elements(), 160);
+    EXPECT_NEAR(vox.V, a.volume(), 5e-3*a.volume());
+    EXPECT_LT(vox.c.norm(), 5e-3*a.boundingRadius());
+    EXPECT_LT(relDiff(a.inertiaPerDensity(), vox.I), 5e-3);
+    // Irregular: the principal moments differ
+    Eigen::SelfAdjointEigenSolver<tensor> eig(a.inertiaPerDensity());
+    EXPECT_GT(eig.eigenvalues()(2)/eig.eigenvalues()(0), 1.05);
+}
+
+
+// A 3D kind in a 2D case is refused, naming the shape and the planar kinds
+TEST(clumpDEMShapes, armourUnitsAreThreeDimensional)
+{
+    for (const char* kind : {"cube", "tetrapod", "xUnit", "rock"})
+    {
+        try
+        {
+            shape::named(kind, 0.01, 0, 2, "unit2D", 2, 1);
+            ADD_FAILURE() << kind << " built in 2D";
+        }
+        catch (const inputError& e)
+        {
+            const std::string m = e.what();
+            EXPECT_NE(m.find("unit2D"), std::string::npos) << m;
+            EXPECT_NE(m.find("is a 3D shape"), std::string::npos) << m;
+            EXPECT_NE(m.find("plate"), std::string::npos) << m;
+        }
+    }
+}
+
+
+// The line integrator (many spheres) against the exact one on a cube of 64
+// overlapping spheres and a rock: volume, centre and inertia within 1e-4
+TEST(clumpDEMShapes, lineIntegratorAgainstTheExactOne)
+{
+    const double r = 0.05;
+    for (const shape& s :
+        {
+            shape::named("cube", r, 1.2*r, 4, "c", 3, 1),
+            shape::named("rock", r, 1.2*r, 40, "k", 3, 1, 2)
+        })
+    {
+        const unionIntegrator::moments e = unionIntegrator::spheres(s.elements());
+        const unionIntegrator::moments l = unionIntegrator::spheresOnLines(s.elements());
+        EXPECT_NEAR(l[0], e[0], 1e-4*e[0]) << s.name();
+        const double R = s.boundingRadius();
+        for (int k = 1; k < 4; ++k) EXPECT_NEAR(l[k], e[k], 1e-4*e[0]*R) << s.name() << k;
+        for (int k = 4; k < 10; ++k) EXPECT_NEAR(l[k], e[k], 1e-4*e[0]*R*R) << s.name() << k;
+    }
+    // Above exactSpheres the shape uses it: a cube of 5^3 spheres
+    const shape big = shape::named("cube", r, 1.2*r, 5, "big", 3, 1);
+    ASSERT_GT(big.elements().size(), shape::exactSpheres);
+    const voxelMoments vox(big.elements(), 160);
+    EXPECT_NEAR(vox.V, big.volume(), 5e-3*big.volume());
+    EXPECT_LT(relDiff(big.inertiaPerDensity(), vox.I), 5e-3);
 }

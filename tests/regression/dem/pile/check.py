@@ -15,6 +15,7 @@ PASS/FAIL lines that name the quantity, its value and the allowed range.
     check.py restart  caseA caseB time
     check.py lShape   case
     check.py listedWalls case
+    check.py armour   case xmin xmax ymin ymax zmin zmax rMin shape=nEl ...
 
 The analytic values (docs/method.md section 5), for a contact of an element of
 radius R with a rigid wall (R* = R, m* = m, E* = scale E/(1 - nu^2)):
@@ -263,6 +264,68 @@ def checkPile(case, xmin, xmax, ymin, ymax, R, rho, E, nu, scale, depth, V,
            0, 0.05)
 
 
+def checkArmour(case, box, rMin, counts):
+    """3D armour units (the named 3D shapes) dropped into a box: at rest
+    inside it, no overlap above 2 % of the smallest radius (issue 20), and
+    the shape report of every shape (postProcessing/blockShapes/<shape>.dat)
+    with its element count and union volume, drawn by tools/shapePicture.py"""
+    tab = table(case)
+    tEnd = max(d.col("time")[-1] for d in tab.values())
+    lo, hi = np.array(box[0::2]), np.array(box[1::2])
+    vMax = 0
+    inside = True
+    for b, d in tab.items():
+        t, x, v, _, q = columns(d, 3)
+        vMax = max(vMax, np.linalg.norm(v[-1]))
+        if not (np.all(x[-1] > lo) and np.all(x[-1] < hi)):
+            inside = False
+            print("block %d at %s outside the box" % (b, x[-1]))
+        report("%s: block %d quaternion norm at the end" % (case, b),
+               np.linalg.norm(q[-1]), 1 - 1e-9, 1 + 1e-9)
+    report("%s: units inside the box (1 = yes)" % case, 1 if inside else 0, 1, 1)
+    report("%s: largest speed at t = %g [m/s]" % (case, tEnd), vMax, 0, 0.01)
+    with open(os.path.join(case, "log.clumpDEMFoam")) as f:
+        overlaps = [float(l.split("max overlap")[1].split()[0])
+                    for l in f if "max overlap" in l]
+    report("%s: max overlap at rest / smallest radius" % case,
+           overlaps[-1]/rMin, 0, 0.02)
+
+    reports = os.path.join(case, "postProcessing", "blockShapes")
+    for name, nEl in counts.items():
+        path = os.path.join(reports, name + ".dat")
+        if not os.path.isfile(path):
+            report("%s: shape report %s.dat written (1 = yes)" % (case, name), 0, 1, 1)
+            continue
+        header = [l for l in open(path) if l.startswith("#")]
+        rows = [l for l in open(path) if l.strip() and not l.startswith("#")]
+        n = int(header[1].split("elements")[1])
+        report("%s: %s elements in the report" % (case, name), n, nEl, nEl)
+        report("%s: %s element rows" % (case, name), len(rows), nEl, nEl)
+        el = np.array([[float(v) for v in r.split()] for r in rows])
+        volume = float(header[2].split()[2])
+        # The union volume: lenses of equal neighbours at the spacing (no
+        # three spheres meet in these shapes), or a Monte Carlo estimate
+        r = el[0, 3]
+        d = np.linalg.norm(el[:, None, :3] - el[None, :, :3], axis=2)
+        pairs = d[np.triu_indices(len(el), 1)]
+        if np.allclose(el[:, 3], r) and name != "rock":
+            lens = [np.pi*(4*r + p)*(2*r - p)**2/12 for p in pairs if p < 2*r]
+            exact = len(el)*4/3*np.pi*r**3 - sum(lens)
+            report("%s: %s union volume / n V_sphere - pairs V_lens" % (case, name),
+                   volume/exact, 1 - 1e-8, 1 + 1e-8)
+        else:
+            rng = np.random.default_rng(1)
+            lo = (el[:, :3] - el[:, 3:]).min(axis=0)
+            hi = (el[:, :3] + el[:, 3:]).max(axis=0)
+            p = lo + (hi - lo)*rng.random((400000, 3))
+            inside = np.zeros(len(p), bool)
+            for e in el:
+                inside |= np.sum((p - e[:3])**2, axis=1) < e[3]**2
+            mc = inside.mean()*np.prod(hi - lo)
+            report("%s: %s union volume / Monte Carlo (400,000 points)" % (case, name),
+                   volume/mc, 0.99, 1.01)
+
+
 def checkRestart(caseA, caseB, time):
     """blockState of a run and of its restart identical at time"""
     pa = os.path.join(caseA, time, "uniform", "blockState")
@@ -325,6 +388,10 @@ if __name__ == "__main__":
         checkLShape(args[0])
     elif cmd == "listedWalls":
         checkListedWalls(args[0])
+    elif cmd == "armour":
+        checkArmour(args[0], [float(a) for a in args[1:7]], float(args[7]),
+                    dict((a.split("=")[0], int(a.split("=")[1]))
+                         for a in args[8:]))
     else:
         print("unknown check " + cmd)
         sys.exit(2)
