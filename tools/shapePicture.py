@@ -108,6 +108,9 @@ def main():
     outDir = a.out or os.path.dirname(reports[0])
     os.makedirs(outDir, exist_ok=True)
     for r in reports:
+        with open(r) as f:
+            if not f.readline().startswith('# shape '):
+                continue        # blocks.dat: the list of blocks
         print(picture(r, outDir))
 
 

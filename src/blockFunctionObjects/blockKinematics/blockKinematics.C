@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "blockKinematics.H"
+#include "unitConversion.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -93,6 +94,10 @@ void Foam::functionObjects::blockKinematics::writeFileHeader
             "Fcontact_xStar", "Fcontact_yStar", "Fcontact_zStar"
         })
     );
+    if (nDim == 3)
+    {
+        cols.append(wordList({"qw", "qx", "qy", "qz", "yaw", "pitch", "roll"}));
+    }
     for (const word& c : cols)
     {
         writeTabbed(os, c);
@@ -213,6 +218,25 @@ bool Foam::functionObjects::blockKinematics::write()
         }
         col3(blk.fExt, 1/W);
         col3(blk.fContact, 1/W);
+        if (nDim == 3)
+        {
+            // The orientation: the quaternion and its z-y'-x'' (yaw, pitch,
+            // roll) angles [deg], R = Rz(yaw) Ry(pitch) Rx(roll)
+            const clumpDEM::quaternion& q = blk.q;
+            col(q.w()); col(q.x()); col(q.y()); col(q.z());
+            const scalar sp = 2*(q.w()*q.y() - q.z()*q.x());
+            col(radToDeg(std::atan2
+            (
+                2*(q.w()*q.z() + q.x()*q.y()),
+                1 - 2*(q.y()*q.y() + q.z()*q.z())
+            )));
+            col(radToDeg(std::asin(max(scalar(-1), min(scalar(1), sp)))));
+            col(radToDeg(std::atan2
+            (
+                2*(q.w()*q.x() + q.y()*q.z()),
+                1 - 2*(q.x()*q.x() + q.y()*q.y())
+            )));
+        }
         os  << nl;
     }
     os.flush();

@@ -27,7 +27,10 @@ Description
           omega_zStar Fhydro_xStar Fhydro_yStar Fhydro_zStar
           Fcontact_xStar Fcontact_yStar Fcontact_zStar
       3D: as 2D with omega_xStar omega_yStar omega_zStar in place of
-          omega_zStar
+          omega_zStar, and then the orientation: qw qx qy qz (the unit
+          quaternion, blockState.dat's) and yaw pitch roll [deg], its
+          z-y'-x'' angles (R = Rz(yaw) Ry(pitch) Rx(roll); pitch in
+          [-90, 90])
     (each the column of blockState.dat of the same name without Star, made
     dimensionless)
 

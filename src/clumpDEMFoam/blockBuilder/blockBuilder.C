@@ -1028,4 +1028,14 @@ void Foam::blockBuilder::writeShapes
                 << ' ' << e.radius << '\n';
         }
     }
+
+    // Which shape and material each block is (the block index of the
+    // tables, postProcessing/blocks/<t>/blockState.dat)
+    std::ofstream os(dir/"blocks.dat");
+    os << std::setprecision(10) << "# block shape material mass\n";
+    for (int b = 0; b < w.nBlocks(); ++b)
+    {
+        os  << b << ' ' << w.shapeOf(b).name() << ' '
+            << w.materialOf(b).name << ' ' << w.blockAt(b).mass << '\n';
+    }
 }

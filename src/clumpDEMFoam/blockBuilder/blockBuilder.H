@@ -317,7 +317,8 @@ public:
         //- <name>.dat, its source, union volume, centre, inertia, the mass
         //- and inertia with each material its blocks use, the surface's
         //- volume (stl) and the element list (x y z radius, about the
-        //- centre of mass); tools/shapePicture.py draws them
+        //- centre of mass), and blocks.dat (block index, shape, material,
+        //- mass); tools/shapePicture.py draws the shapes
         void writeShapes(const clumpDEM::world& w, const fileName& dir) const;
 
         //- Name of each block (blocks[i], generate[j])

@@ -124,20 +124,27 @@ built build3D(const std::string& text)
 }
 
 
-// The FatalIOError message of building base2D + extra ("" if none)
-std::string errorOf(const std::string& extra)
+// The FatalIOError or FatalError message of build(text) ("" if none)
+std::string errorOfBuild(built (*build)(const std::string&), const std::string& text)
 {
     FatalIOError.throwExceptions();
     FatalError.throwExceptions();
     try
     {
-        build2D(extra);
+        build(text);
     }
     catch (const Foam::error& e)
     {
         return e.message();
     }
     return "";
+}
+
+
+// The message of building base2D + extra ("" if none)
+std::string errorOf(const std::string& extra)
+{
+    return errorOfBuild(build2D, extra);
 }
 
 
@@ -702,17 +709,7 @@ std::string stlCase(const std::string& shapeEntries, const vector& at)
 
 std::string error3D(const std::string& text)
 {
-    FatalIOError.throwExceptions();
-    FatalError.throwExceptions();
-    try
-    {
-        build3D(text);
-    }
-    catch (const Foam::error& e)
-    {
-        return e.message();
-    }
-    return "";
+    return errorOfBuild(build3D, text);
 }
 
 } // End anonymous namespace

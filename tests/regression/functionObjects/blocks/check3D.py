@@ -76,6 +76,54 @@ check('blockKinematics rows matched with blockState.dat', nmatch, 50, 50)
 check('Star columns (3D: 16)', nstar, 16, 16)
 check('Star columns = blockState.dat / scales: max rel. error', err, 0, 1e-9)
 
+# The orientation columns of blockKinematics (3D): the quaternion as in
+# blockState.dat, and z-y'-x'' angles with R = Rz(yaw) Ry(pitch) Rx(roll):
+# about x only, so yaw = pitch = 0 and roll = th (wrapped to +-180 deg)
+kn = {n: i for i, n in enumerate(kin.names)}
+ka = kin.array()
+for k in ('qw', 'qx', 'qy', 'qz', 'yaw', 'pitch', 'roll'):
+    check('blockKinematics column %s present' % k, float(k in kn), 1, 1)
+if all(k in kn for k in ('qw', 'yaw', 'pitch', 'roll')):
+    tk = ka[:, kn['Time']]
+    thk = TH0 + OMEGA * tk
+    qk = ka[:, [kn['qw'], kn['qx'], kn['qy'], kn['qz']]]
+    sk = np.sign(qk[:, 0])[:, None]
+    qek = np.stack([np.cos(thk / 2), np.sin(thk / 2), 0 * tk, 0 * tk], axis=1)
+    check('blockKinematics max|q - (cos th/2, sin th/2, 0, 0)|',
+          np.max(abs(sk * qk - qek)), 0, 1e-9)
+    wrap = (np.degrees(thk) + 180) % 360 - 180
+    check('roll - th [deg] (wrapped)', np.max(abs(ka[:, kn['roll']] - wrap)), 0, 1e-6)
+    check('|yaw| + |pitch| [deg]',
+          np.max(abs(ka[:, kn['yaw']]) + abs(ka[:, kn['pitch']])), 0, 1e-6)
+
+    def euler(yaw, pitch, roll):
+        c, s_ = np.cos, np.sin
+        z, y, x = np.radians([yaw, pitch, roll])
+        Rz = np.array([[c(z), -s_(z), 0], [s_(z), c(z), 0], [0, 0, 1]])
+        Ry = np.array([[c(y), 0, s_(y)], [0, 1, 0], [-s_(y), 0, c(y)]])
+        Rx = np.array([[1, 0, 0], [0, c(x), -s_(x)], [0, s_(x), c(x)]])
+        return Rz @ Ry @ Rx
+
+    def fromQ(q):
+        w, x, y, z = q
+        return np.array([
+            [1 - 2*(y*y + z*z), 2*(x*y - w*z), 2*(x*z + w*y)],
+            [2*(x*y + w*z), 1 - 2*(x*x + z*z), 2*(y*z - w*x)],
+            [2*(x*z - w*y), 2*(y*z + w*x), 1 - 2*(x*x + y*y)]])
+
+    # An independent round trip on a general rotation as well: the
+    # formulas of blockKinematics.C applied to a quaternion with all parts
+    qg = np.array([0.7, 0.3, -0.5, 0.4]) / np.linalg.norm([0.7, 0.3, -0.5, 0.4])
+    w, x, y, z = qg
+    yaw = np.degrees(np.arctan2(2*(w*z + x*y), 1 - 2*(y*y + z*z)))
+    pitch = np.degrees(np.arcsin(np.clip(2*(w*y - z*x), -1, 1)))
+    roll = np.degrees(np.arctan2(2*(w*x + y*z), 1 - 2*(x*x + y*y)))
+    check('Rz Ry Rx of the angles = R(q), general rotation',
+          np.max(abs(euler(yaw, pitch, roll) - fromQ(qg))), 0, 1e-12)
+    err = max(np.max(abs(euler(ka[i, kn['yaw']], ka[i, kn['pitch']], ka[i, kn['roll']])
+                         - fromQ(qk[i]))) for i in range(len(ka)))
+    check('Rz Ry Rx of the written angles = R(q), every row', err, 0, 1e-9)
+
 tilt = pbs.tilt(names, rows)
 check('plot tool 3D tilt - th [deg]', np.max(abs(tilt - np.degrees(th))),
       0, 1e-6)
