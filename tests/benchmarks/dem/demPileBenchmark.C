@@ -4,16 +4,17 @@
 
 Description
     A dense 2D pile of 2x2 square clumps of discs (touching elements) in a
-    box (floor and two side walls), released from a lattice with gaps of
-    gapFraction x diameter and small random velocities, settling under
-    gravity.  Times nSteps DEM sub-steps on one core and prints
+    box (floor and two side walls), or with -3d a 3D pile of cubes of
+    2x2x2 touching spheres in a box (floor and four side walls), released
+    from a lattice with gaps of 1e-4 diameter and small random velocities,
+    settling under gravity.  Times nSteps DEM sub-steps on one core and prints
         element-steps/s, contact evaluations/s, seconds per sub-step.
     Optionally writes the same initial pile as a LAMMPS data file (atom
     style hybrid sphere bond, one molecule per clump) for the side-by-side
     run of the Allrun script.
 
 Usage
-    demPileBenchmark [-n nElements] [-steps nSteps] [-law name]
+    demPileBenchmark [-n nElements] [-steps nSteps] [-law name] [-3d]
                      [-lammps file.data] [-quiet]
 
     Prints one line
@@ -41,6 +42,7 @@ int main(int argc, char* argv[])
     int nElements = 10000;
     long nSteps = 2000;
     std::string law = "linearSpringDashpot", lammpsFile;
+    bool threeD = false;
     for (int i = 1; i < argc; ++i)
     {
         const std::string a = argv[i];
@@ -48,10 +50,11 @@ int main(int argc, char* argv[])
         else if (a == "-steps" && i + 1 < argc) nSteps = std::atol(argv[++i]);
         else if (a == "-law" && i + 1 < argc) law = argv[++i];
         else if (a == "-lammps" && i + 1 < argc) lammpsFile = argv[++i];
+        else if (a == "-3d") threeD = true;
         else
         {
             std::cerr << "usage: demPileBenchmark [-n nElements] [-steps n]"
-                " [-law name] [-lammps file.data]\n";
+                " [-law name] [-3d] [-lammps file.data]\n";
             return 1;
         }
     }
@@ -60,38 +63,62 @@ int main(int argc, char* argv[])
     const double r = 0.005, depth = 0.01, gap = 1e-4*2*r;
     const material concrete{"concrete", 2300, 3e10, 0.2, 0.5, 0.5};
     settings s;
-    s.nDim = 2;
-    s.depth = depth;
+    s.nDim = threeD ? 3 : 2;
+    s.depth = threeD ? 1 : depth;
     s.contactModel = law;
     s.referenceVelocity = 1;
     s.youngsModulusScale = 1e-3;
 
-    const int nBlocks = std::max(1, nElements/4);
-    const int nx = std::max(1, int(std::sqrt(double(nBlocks))));
-    const int ny = (nBlocks + nx - 1)/nx;
+    // Blocks on a square (2D) or a square-based (3D) lattice
+    const int perBlock = threeD ? 8 : 4;
+    const int nBlocks = std::max(1, nElements/perBlock);
+    const int nx = std::max
+    (
+        1, int(threeD ? std::cbrt(double(nBlocks)) : std::sqrt(double(nBlocks)))
+    );
+    const int nz = threeD ? nx : 1;
+    const int ny = (nBlocks + nx*nz - 1)/(nx*nz);
     const double pitch = 4*r + gap;
     const double width = nx*pitch + gap;
 
     world w(s);
     w.addMaterial(concrete);
-    w.addShape(shape::named("square2x2", r, 0, 0, "square", 2, depth));
+    w.addShape
+    (
+        threeD
+      ? shape::named("cube", r, 0, 2, "cube", 3, 1)
+      : shape::named("square2x2", r, 0, 0, "square", 2, depth)
+    );
     w.addWall({"floor", vector(0, 0, 0), vector(0, 1, 0)});
     w.addWall({"left", vector(0, 0, 0), vector(1, 0, 0)});
     w.addWall({"right", vector(width, 0, 0), vector(-1, 0, 0)});
+    if (threeD)
+    {
+        w.addWall({"back", vector(0, 0, 0), vector(0, 0, 1)});
+        w.addWall({"front", vector(0, 0, width), vector(0, 0, -1)});
+    }
 
     std::mt19937 gen(12345);
     std::uniform_real_distribution<double> u(-1, 1);
     int b = 0;
     for (int j = 0; j < ny && b < nBlocks; ++j)
     {
-        for (int i = 0; i < nx && b < nBlocks; ++i, ++b)
+        for (int k = 0; k < nz && b < nBlocks; ++k)
         {
-            const vector x(gap + (i + 0.5)*pitch, gap + (j + 0.5)*pitch, 0);
-            w.addBlock
-            (
-                0, 0, x, quaternion::Identity(),
-                vector(0.05*u(gen), 0.05*u(gen), 0), vector(0, 0, 0)
-            );
+            for (int i = 0; i < nx && b < nBlocks; ++i, ++b)
+            {
+                const vector x
+                (
+                    gap + (i + 0.5)*pitch,
+                    gap + (j + 0.5)*pitch,
+                    threeD ? gap + (k + 0.5)*pitch : 0
+                );
+                const vector v
+                (
+                    0.05*u(gen), 0.05*u(gen), threeD ? 0.05*u(gen) : 0
+                );
+                w.addBlock(0, 0, x, quaternion::Identity(), v, vector(0, 0, 0));
+            }
         }
     }
     w.check();
@@ -107,27 +134,39 @@ int main(int argc, char* argv[])
         os << "LAMMPS data file: clumpDEM benchmark pile\n\n"
            << w.nElements() << " atoms\n1 atom types\n\n"
            << "0 " << width << " xlo xhi\n"
-           << "0 " << (ny + 2)*pitch*1.5 << " ylo yhi\n"
-           << "-0.5 0.5 zlo zhi\n\nAtoms # hybrid\n\n";
+           << "0 " << (ny + 2)*pitch*1.5 << " ylo yhi\n";
+        if (threeD)
+        {
+            os << "0 " << width << " zlo zhi\n\nAtoms # hybrid\n\n";
+        }
+        else
+        {
+            os << "-0.5 0.5 zlo zhi\n\nAtoms # hybrid\n\n";
+        }
         int id = 1;
         for (int k = 0; k < w.nBlocks(); ++k)
         {
-            for (int e = 0; e < 4; ++e)
+            for (int e = 0; e < perBlock; ++e)
             {
                 const vector p = w.elementCentre(k, e);
-                // 2D LAMMPS: mass = density x area of the disc (per depth 1)
-                os << id++ << " 1 " << p.x() << ' ' << p.y() << " 0 "
-                   << 2*r << ' ' << concrete.density*depth << ' ' << k + 1 << '\n';
+                // LAMMPS sphere style: the density; in 2D the mass it takes
+                // is density x the disc's area (per depth 1), so the density
+                // per depth; in 3D the sphere's own
+                os << id++ << " 1 " << p.x() << ' ' << p.y() << ' '
+                   << (threeD ? p.z() : 0.0) << ' ' << 2*r << ' '
+                   << (threeD ? concrete.density : concrete.density*depth)
+                   << ' ' << k + 1 << '\n';
             }
         }
         os << "\nVelocities\n\n";
         id = 1;
         for (int k = 0; k < w.nBlocks(); ++k)
         {
-            for (int e = 0; e < 4; ++e)
+            for (int e = 0; e < perBlock; ++e)
             {
                 const vector v = w.blockAt(k).v;
-                os << id++ << ' ' << v.x() << ' ' << v.y() << " 0 0 0 0\n";
+                os << id++ << ' ' << v.x() << ' ' << v.y() << ' ' << v.z()
+                   << " 0 0 0\n";
             }
         }
         // Contact parameters of the same linear law (per element pair)
@@ -143,7 +182,7 @@ int main(int argc, char* argv[])
         std::cout << "lammps kn " << kn << " kt " << kn*4*mp.Gstar/mp.Estar
             << " gamman " << gamman << " mu " << mp.friction
             << " h " << h << " width " << width
-            << " massPerElement " << k0.mass/4 << '\n';
+            << " massPerElement " << k0.mass/perBlock << '\n';
     }
 
     const long long ev0 = w.contactEvaluations();
