@@ -966,22 +966,15 @@ void Foam::blockBuilder::build
 // ************************************************************************* //
 
 
-void Foam::blockBuilder::writeShapes
-(
-    const clumpDEM::world& w,
-    const fileName& dir
-) const
+std::vector<std::pair<std::string, std::string>>
+Foam::blockBuilder::shapeReports(const clumpDEM::world& w) const
 {
-    if (!Pstream::master())
-    {
-        return;
-    }
-    mkDir(dir);
+    std::vector<std::pair<std::string, std::string>> reports;
 
     for (size_t i = 0; i < shapeList_.size(); ++i)
     {
         const clumpDEM::shape& sh = shapeList_[i];
-        std::ofstream os(dir/(sh.name() + ".dat"));
+        std::ostringstream os;
         os << std::setprecision(10);
         const std::string vUnit = nDim_ == 2 ? "m3 (area x depth)" : "m3";
         os  << "# shape " << sh.name() << ": " << shapeSource_[i] << '\n'
@@ -1027,15 +1020,47 @@ void Foam::blockBuilder::writeShapes
             os  << e.offset.x() << ' ' << e.offset.y() << ' ' << e.offset.z()
                 << ' ' << e.radius << '\n';
         }
+        reports.emplace_back(sh.name() + ".dat", os.str());
     }
 
     // Which shape and material each block is (the block index of the
     // tables, postProcessing/blocks/<t>/blockState.dat)
-    std::ofstream os(dir/"blocks.dat");
+    std::ostringstream os;
     os << std::setprecision(10) << "# block shape material mass\n";
     for (int b = 0; b < w.nBlocks(); ++b)
     {
         os  << b << ' ' << w.shapeOf(b).name() << ' '
             << w.materialOf(b).name << ' ' << w.blockAt(b).mass << '\n';
     }
+    reports.emplace_back("blocks.dat", os.str());
+    return reports;
+}
+
+
+void Foam::blockBuilder::writeReports
+(
+    const std::vector<std::pair<std::string, std::string>>& reports,
+    const fileName& dir
+)
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+    mkDir(dir);
+    for (const auto& r : reports)
+    {
+        std::ofstream os(dir/r.first);
+        os << r.second;
+    }
+}
+
+
+void Foam::blockBuilder::writeShapes
+(
+    const clumpDEM::world& w,
+    const fileName& dir
+) const
+{
+    writeReports(shapeReports(w), dir);
 }

@@ -153,8 +153,8 @@ Usage
         fromCAD   { type stl; file "constant/triSurface/unit.stl";
                     spacing 0.01; }
     \endverbatim
-    At the start the solver writes postProcessing/blockShapes/<shape>.dat
-    for every shape (writeShapes).
+    With its first output the solver writes postProcessing/blockShapes/
+    <shape>.dat for every shape and blocks.dat (shapeReports).
 
 SourceFiles
     blockBuilder.C
@@ -313,12 +313,27 @@ public:
         //- The walls added to the world
         const std::vector<clumpDEM::wall>& walls() const { return walls_; }
 
-        //- Write the shape report into dir (master only): per shape
-        //- <name>.dat, its source, union volume, centre, inertia, the mass
-        //- and inertia with each material its blocks use, the surface's
-        //- volume (stl) and the element list (x y z radius, about the
-        //- centre of mass), and blocks.dat (block index, shape, material,
-        //- mass); tools/shapePicture.py draws the shapes
+        //- The shape report: per shape (<name>.dat) its source, union
+        //- volume, centre, inertia, the mass and inertia with each material
+        //- its blocks use, the surface's volume (stl) and the element list
+        //- (x y z radius, about the centre of mass), and blocks.dat (block
+        //- index, shape, material, mass); as (file name, text) pairs.
+        //- blockSystem writes them to postProcessing/blockShapes with its
+        //- first output, once all input has been read; tools/shapePicture.py
+        //- draws the shapes
+        std::vector<std::pair<std::string, std::string>> shapeReports
+        (
+            const clumpDEM::world& w
+        ) const;
+
+        //- Write such reports into dir (master only)
+        static void writeReports
+        (
+            const std::vector<std::pair<std::string, std::string>>& reports,
+            const fileName& dir
+        );
+
+        //- shapeReports written into dir (master only)
         void writeShapes(const clumpDEM::world& w, const fileName& dir) const;
 
         //- Name of each block (blocks[i], generate[j])

@@ -365,10 +365,9 @@ Foam::blockSystem::blockSystem(const fvMesh& mesh)
             << dict_.name() << " lists no walls" << endl;
     }
     blockNames_ = builder.blockNames();
-    builder.writeShapes
-    (
-        *world_, mesh_.time().globalPath()/"postProcessing"/"blockShapes"
-    );
+    // Written with the first output, once all input has been read (a run
+    // that stops on bad input leaves nothing)
+    shapeReports_ = builder.shapeReports(*world_);
 
     restarted_ = readState();
     const bool restarted = restarted_;

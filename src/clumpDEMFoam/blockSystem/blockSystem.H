@@ -185,6 +185,10 @@ class blockSystem
         //- Time index of the last VTK file written
         mutable label vtkIndex_;
 
+        //- The shape reports (blockBuilder::shapeReports), written with the
+        //- first output and then cleared
+        mutable std::vector<std::pair<std::string, std::string>> shapeReports_;
+
 
     // Private Member Functions
 

@@ -8,6 +8,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "blockSystem.H"
+#include "blockBuilder.H"
 #include "OSspecific.H"
 #include "Pstream.H"
 #include "unitConversion.H"
@@ -71,6 +72,15 @@ bool Foam::blockSystem::writeObject
 void Foam::blockSystem::writeOutput() const
 {
     const Time& runTime = mesh_.time();
+
+    if (!shapeReports_.empty())
+    {
+        blockBuilder::writeReports
+        (
+            shapeReports_, runTime.globalPath()/"postProcessing"/"blockShapes"
+        );
+        shapeReports_.clear();
+    }
 
     if (vtkIndex_ != runTime.timeIndex())
     {
