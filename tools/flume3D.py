@@ -6,7 +6,7 @@ section (tutorials/blockDumping3D): the bed is the plane y = 0, gravity along
 
 Reads postProcessing/blocks/*/blockState.dat (every block's centre and
 quaternion), postProcessing/blockShapes/ (blocks.dat: each block's shape;
-<shape>.dat: its spheres about the centre of mass; blockBuilder::writeShapes)
+<shape>.dat: its spheres about the centre of mass; blockBuilder::shapeReports)
 and the raw planes of the `surfaces` function object `planes` (midPlane: the
 flume's vertical mid-plane; nearBed: a plane just above the bed).
 
@@ -38,15 +38,8 @@ import sys
 import numpy as np
 
 import blockTables
-
-
-def rotation(q):
-    """Rotation matrix of the unit quaternion (w, x, y, z)"""
-    w, x, y, z = q/np.linalg.norm(q)
-    return np.array([
-        [1 - 2*(y*y + z*z), 2*(x*y - w*z), 2*(x*z + w*y)],
-        [2*(x*y + w*z), 1 - 2*(x*x + z*z), 2*(y*z - w*x)],
-        [2*(x*z - w*y), 2*(y*z + w*x), 1 - 2*(x*x + y*y)]])
+import plotBlockSettling as pbs
+import shapePicture
 
 
 def shapes(case):
@@ -62,9 +55,7 @@ def shapes(case):
             continue
         b, name = line.split()[:2]
         if name not in cache:
-            rows = [l for l in open(os.path.join(folder, name + '.dat'))
-                    if l.strip() and not l.startswith('#')]
-            cache[name] = np.array([[float(v) for v in r.split()] for r in rows])
+            cache[name] = shapePicture.readReport(os.path.join(folder, name + '.dat'))[1]
         elements[int(b)] = cache[name]
     return elements
 
@@ -72,26 +63,28 @@ def shapes(case):
 class States(object):
     """Every block's pose at every time of blockState.dat"""
 
-    def __init__(self, case):
+    def __init__(self, case, elements):
+        self.elements = elements
         t = blockTables.blockState(case)
         a = t.array()
         col = {n: i for i, n in enumerate(t.names)}
         if 'qw' not in col:
             sys.exit('flume3D: %s is not a 3D run (no quaternion columns)' % case)
-        self.a, self.col = a, col
+        self.a, self.col, self.names = a, col, list(t.names)
         self.times = np.unique(a[:, col['time']])
 
     def at(self, time):
-        """{block: (centre, rotation, velocity, omega)} at the table time
-        nearest to time"""
+        """{block: (centre, world offsets of its elements, velocity,
+        omega)} at the table time nearest to time"""
         c = self.col
         tn = self.times[np.argmin(abs(self.times - time))]
         rows = self.a[self.a[:, c['time']] == tn]
         out = {}
         for r in rows:
-            out[int(r[c['block']])] = (
+            b = int(r[c['block']])
+            out[b] = (
                 r[[c['x'], c['y'], c['z']]],
-                rotation(r[[c['qw'], c['qx'], c['qy'], c['qz']]]),
+                pbs.rotate(self.names, r, self.elements[b][:, :3]),
                 r[[c['vx'], c['vy'], c['vz']]],
                 r[[c['omega_x'], c['omega_y'], c['omega_z']]])
         return tn, out
@@ -100,9 +93,9 @@ class States(object):
 def spheres(elements, poses):
     """(block ids, centres n x 3, radii n) of every sphere"""
     ids, cs, rs = [], [], []
-    for b, (x, R, _, _) in poses.items():
+    for b, (x, offsets, _, _) in poses.items():
         el = elements[b]
-        cs.append(x + el[:, :3] @ R.T)
+        cs.append(x + offsets)
         rs.append(el[:, 3])
         ids.append(np.full(len(el), b))
     return np.concatenate(ids), np.vstack(cs), np.concatenate(rs)
@@ -156,7 +149,7 @@ def deposit(elements, poses, box, restSpeed):
         if np.any(other):
             maxOverlap = max(maxOverlap, float(np.max(np.where(other, ov, 0))))
     moving = 0
-    for b, (x, R, v, w) in poses.items():
+    for b, (x, _, v, w) in poses.items():
         reach = np.max(np.linalg.norm(elements[b][:, :3], axis=1) + elements[b][:, 3])
         if np.linalg.norm(v) > restSpeed or np.linalg.norm(w)*reach > restSpeed:
             moving += 1
@@ -199,7 +192,7 @@ def main():
     out = a.out if os.path.isabs(a.out) else os.path.join(case, a.out)
     os.makedirs(out, exist_ok=True)
     elements = shapes(case)
-    states = States(case)
+    states = States(case, elements)
 
     # Snapshots: side views at written times
     times = planeTimes(case)

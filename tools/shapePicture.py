@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later (see LICENSE)
 """Pictures of the block shapes: the elements of each shape report that the
 solver writes at the start (postProcessing/blockShapes/<shape>.dat, written
-by blockBuilder::writeShapes), drawn as shaded circles in four views (3D:
+by blockBuilder::shapeReports), drawn as shaded circles in four views (3D:
 along x, y, z and an oblique one; 2D: the x-y plane), with the shape's
 source, element count, volume and, for a shape filled from STL, the
 difference of its volume to the surface's, in the title.

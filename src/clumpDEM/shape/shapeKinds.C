@@ -86,7 +86,11 @@ std::vector<clumpDEM::vector> rockCentres(double s, int n, unsigned long seed)
 {
     typedef clumpDEM::vector vector;
     splitMix rng(seed);
-    const vector axes(1, 0.65 + 0.3*rng.uniform(), 0.45 + 0.3*rng.uniform());
+    // (each draw its own statement: the order of a call's arguments is
+    // unspecified in C++, and the rock must be the same everywhere)
+    const double c2 = 0.45 + 0.3*rng.uniform();
+    const double b2 = 0.65 + 0.3*rng.uniform();
+    const vector axes(1, b2, c2);
 
     struct cut { vector normal; double offset; };
     std::vector<cut> cuts;
@@ -107,6 +111,15 @@ std::vector<clumpDEM::vector> rockCentres(double s, int n, unsigned long seed)
         return true;
     };
 
+    // A point uniform in the unit body's box
+    auto inBox = [&]()
+    {
+        const double z = (2*rng.uniform() - 1)*axes.z();
+        const double y = (2*rng.uniform() - 1)*axes.y();
+        const double x = (2*rng.uniform() - 1)*axes.x();
+        return vector(x, y, z);
+    };
+
     // The unit body's volume (Monte Carlo in its box) and the first scale:
     // room for n points s apart at a loose packing (about 0.3 of the
     // densest, by the volume of spheres of diameter s)
@@ -114,13 +127,7 @@ std::vector<clumpDEM::vector> rockCentres(double s, int n, unsigned long seed)
     const int nMC = 20000;
     for (int i = 0; i < nMC; ++i)
     {
-        const vector p
-        (
-            (2*rng.uniform() - 1)*axes.x(),
-            (2*rng.uniform() - 1)*axes.y(),
-            (2*rng.uniform() - 1)*axes.z()
-        );
-        hits += inside(p);
+        hits += inside(inBox());
     }
     const double unitVolume = 8*axes.prod()*hits/nMC;
     double L = std::cbrt(n*(M_PI/6)*s*s*s/0.3/unitVolume);
@@ -130,12 +137,7 @@ std::vector<clumpDEM::vector> rockCentres(double s, int n, unsigned long seed)
         std::vector<vector> c;
         for (int t = 0; t < 400*n && int(c.size()) < n; ++t)
         {
-            const vector u
-            (
-                (2*rng.uniform() - 1)*axes.x(),
-                (2*rng.uniform() - 1)*axes.y(),
-                (2*rng.uniform() - 1)*axes.z()
-            );
+            const vector u = inBox();
             if (!inside(u)) continue;
             const vector p = L*u;
             bool free = true;

@@ -1054,13 +1054,3 @@ void Foam::blockBuilder::writeReports
         os << r.second;
     }
 }
-
-
-void Foam::blockBuilder::writeShapes
-(
-    const clumpDEM::world& w,
-    const fileName& dir
-) const
-{
-    writeReports(shapeReports(w), dir);
-}

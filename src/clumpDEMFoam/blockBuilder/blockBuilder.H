@@ -333,9 +333,6 @@ public:
             const fileName& dir
         );
 
-        //- shapeReports written into dir (master only)
-        void writeShapes(const clumpDEM::world& w, const fileName& dir) const;
-
         //- Name of each block (blocks[i], generate[j])
         const std::vector<std::string>& blockNames() const
         {

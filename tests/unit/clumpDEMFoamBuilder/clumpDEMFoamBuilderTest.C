@@ -795,7 +795,7 @@ TEST(clumpDEMFoamBuilder, stlFillOfACubeAndASphere)
             stlCase("type stl; file \"" + root/"cube.stl" + "\"; spacing "
                 + std::to_string(a/5) + ";", vector(0.5, 0.5, 0.5))
         );
-        r.b->writeShapes(*r.w, dir/"report");
+        blockBuilder::writeReports(r.b->shapeReports(*r.w), dir/"report");
         const std::string text = fileText(dir/"report"/"unit.dat");
         EXPECT_NE(text.find("# shape unit: stl"), std::string::npos) << text;
         const size_t at = text.find("# surfaceVolume ");
