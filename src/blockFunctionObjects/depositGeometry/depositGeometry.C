@@ -11,6 +11,76 @@
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
+Foam::depositGeometry::heightMap Foam::depositGeometry::mapHeights
+(
+    const std::vector<sphere>& spheres,
+    const double ds
+)
+{
+    if (!(ds > 0))
+    {
+        throw std::invalid_argument("depositGeometry::mapHeights: need ds > 0");
+    }
+    heightMap m;
+    m.ds = ds;
+    if (spheres.empty())
+    {
+        return m;
+    }
+    double sMax = -1e300, tMax = -1e300;
+    m.sMin = m.tMin = 1e300;
+    for (const sphere& c : spheres)
+    {
+        m.sMin = std::min(m.sMin, c.s - c.r);
+        m.tMin = std::min(m.tMin, c.t - c.r);
+        sMax = std::max(sMax, c.s + c.r);
+        tMax = std::max(tMax, c.t + c.r);
+    }
+    m.ns = std::max(1, int(std::ceil((sMax - m.sMin)/ds - 1e-9)));
+    m.nt = std::max(1, int(std::ceil((tMax - m.tMin)/ds - 1e-9)));
+    m.H.assign(size_t(m.ns)*m.nt, 0.0);
+    for (const sphere& c : spheres)
+    {
+        // Only the cells under this sphere
+        const int k0 = std::max(0, int(std::floor((c.s - c.r - m.sMin)/ds)));
+        const int k1 = std::min(m.ns - 1, int(std::ceil((c.s + c.r - m.sMin)/ds)));
+        const int l0 = std::max(0, int(std::floor((c.t - c.r - m.tMin)/ds)));
+        const int l1 = std::min(m.nt - 1, int(std::ceil((c.t + c.r - m.tMin)/ds)));
+        for (int k = k0; k <= k1; ++k)
+        {
+            const double a = m.s(k) - c.s;
+            for (int l = l0; l <= l1; ++l)
+            {
+                const double b = m.t(l) - c.t;
+                const double q = c.r*c.r - a*a - b*b;
+                if (q >= 0)
+                {
+                    double& H = m.H[size_t(k)*m.nt + l];
+                    H = std::max(H, c.h + std::sqrt(q));
+                }
+            }
+        }
+    }
+    int nCovered = 0;
+    for (int k = 0; k < m.ns; ++k)
+    {
+        for (int l = 0; l < m.nt; ++l)
+        {
+            const double H = m.at(k, l);
+            if (H > 0) ++nCovered;
+            if (H > m.peakHeight)
+            {
+                m.peakHeight = H;
+                m.peakS = m.s(k);
+                m.peakT = m.t(l);
+            }
+        }
+    }
+    m.area = nCovered*ds*ds;
+    return m;
+}
+
+
 Foam::depositGeometry::profile Foam::depositGeometry::envelope
 (
     const std::vector<circle>& circles,

@@ -37,6 +37,16 @@ Description
     two flanks (of the one that could be fitted when only one had >= 2
     samples).  A flank without 2 samples gives angle -1 (not available).
 
+    Height map (3D): spheres (s, t, h, r), t across the bed (direction x up),
+    sampled on the grid s_k, t_l of spacing ds over their footprint's
+    bounding box:
+    \f[
+        H(s, t) = \max\Big(0,\ \max_{i} h_i
+               + \sqrt{r_i^2 - (s - s_i)^2 - (t - t_i)^2}\Big)
+    \f]
+    with the covered area (the cells with H > 0, times ds^2), the highest
+    point and the section through it along t.
+
 Usage
     \verbatim
     std::vector<depositGeometry::circle> c{{0, 0.005, 0.005}, {0.01, 0.005, 0.005}};
@@ -117,6 +127,38 @@ struct moundShape
     flankFit right;
     double reposeAngleDeg = -1; //!< mean of the flank angles (-1: none)
 };
+
+
+//- A sphere in the bed frame (3D): along-bed and across-bed position,
+//  height of the centre above the bed, radius
+struct sphere
+{
+    double s;
+    double t;
+    double h;
+    double r;
+};
+
+
+//- Height map of spheres sampled on a grid (3D)
+struct heightMap
+{
+    double sMin = 0, tMin = 0;  //!< corner of the sampled range
+    double ds = 0;              //!< grid spacing
+    int ns = 0, nt = 0;         //!< grid size
+    std::vector<double> H;      //!< height at (s_k, t_l): H[k*nt + l]
+    double area = 0;            //!< covered bed area (cells with H > 0)
+    double peakHeight = 0;
+    double peakS = 0, peakT = 0;
+
+    double s(int k) const { return sMin + (k + 0.5)*ds; }
+    double t(int l) const { return tMin + (l + 0.5)*ds; }
+    double at(int k, int l) const { return H[k*nt + l]; }
+};
+
+
+//- Height map of the spheres, spacing ds, over their bounding box
+heightMap mapHeights(const std::vector<sphere>& spheres, double ds);
 
 
 //- Envelope of the circles, sampled with spacing ds over [sMin, sMax]

@@ -177,7 +177,11 @@ bool Foam::functionObjects::depositProfile::write()
         scalesSet_ = true;
     }
 
-    // Circles of the elements of the blocks at rest
+    // Circles of the elements of the blocks at rest (and in 3D the spheres
+    // of the height map, t across the bed)
+    const bool threeD = mesh_.nSolutionD() == 3;
+    const vector across(direction_ ^ up_);
+    std::vector<depositGeometry::sphere> spheres;
     std::vector<depositGeometry::circle> circles;
     std::vector<label> circleBlock;
     label nAtRest = 0;
@@ -201,6 +205,13 @@ bool Foam::functionObjects::depositProfile::write()
             const vector d(c.x() - bedPoint_.x(), c.y() - bedPoint_.y(),
                            c.z() - bedPoint_.z());
             circles.push_back({d & direction_, d & up_, els[e].radius});
+            if (threeD)
+            {
+                spheres.push_back
+                ({
+                    d & direction_, d & across, d & up_, els[e].radius
+                });
+            }
             circleBlock.push_back(b);
             rMin = min(rMin, scalar(els[e].radius));
         }
@@ -274,6 +285,10 @@ bool Foam::functionObjects::depositProfile::write()
             pf  << prof.s[k] << tab << prof.H[k] << tab
                 << prof.s[k]/L << tab << prof.H[k]/L << nl;
         }
+        if (threeD)
+        {
+            writeHeightMap(dir, depositGeometry::mapHeights(spheres, ds));
+        }
     }
 
     Log << type() << " " << name() << " write: " << nAtRest << " of "
@@ -282,6 +297,53 @@ bool Foam::functionObjects::depositProfile::write()
         << endl;
 
     return true;
+}
+
+
+void Foam::functionObjects::depositProfile::writeHeightMap
+(
+    const fileName& dir,
+    const depositGeometry::heightMap& m
+)
+{
+    OFstream mf(dir/"heightMap.dat");
+    writeHeader(mf, "Height map of the blocks at rest (cells with H > 0)");
+    writeHeaderValue(mf, "ds", m.ds);
+    writeHeaderValue(mf, "area", m.area);
+    writeHeaderValue(mf, "peakHeight", m.peakHeight);
+    writeHeaderValue(mf, "peakS", m.peakS);
+    writeHeaderValue(mf, "peakT", m.peakT);
+    writeCommented(mf, "s");
+    writeTabbed(mf, "t");
+    writeTabbed(mf, "H");
+    mf  << nl;
+    for (int k = 0; k < m.ns; ++k)
+    {
+        for (int l = 0; l < m.nt; ++l)
+        {
+            if (m.at(k, l) > 0)
+            {
+                mf  << m.s(k) << tab << m.t(l) << tab << m.at(k, l) << nl;
+            }
+        }
+    }
+
+    // The section across the bed through the highest point
+    OFstream cf(dir/"crossSection.dat");
+    writeHeader(cf, "Section of the height map across the bed at its peak");
+    writeHeaderValue(cf, "s", m.peakS);
+    writeCommented(cf, "t");
+    writeTabbed(cf, "H");
+    cf  << nl;
+    const int kPeak =
+        m.ns > 0 ? min(m.ns - 1, max(0, int((m.peakS - m.sMin)/m.ds))) : -1;
+    for (int l = 0; kPeak >= 0 && l < m.nt; ++l)
+    {
+        cf  << m.t(l) << tab << m.at(kPeak, l) << nl;
+    }
+    Log << type() << " " << name() << " height map: area " << m.area
+        << ", peak " << m.peakHeight << " at (s t) = (" << m.peakS << " "
+        << m.peakT << ")" << endl;
 }
 
 

@@ -43,6 +43,13 @@ Description
     "scales no;") in the header, and at each write time the envelope
     in postProcessing/<name>/<time>/profile.dat: s H sStar HStar (Star: /L).
 
+    In 3D also, at each write time, the height map over the bed
+    (depositGeometry::mapHeights: the spheres' upper surface on a grid of
+    spacing resolution, s along direction, t along direction ^ up) in
+    postProcessing/<name>/<time>/heightMap.dat: s t H of every covered cell,
+    with the covered area, the peak and its position in the header; and the
+    section across the bed through the peak in crossSection.dat: t H.
+
 Usage
     Example of function object specification (system/controlDict):
     \verbatim
@@ -134,6 +141,13 @@ class depositProfile
     // Private Member Functions
 
         void writeFileHeader(Ostream& os);
+
+        //- Write the 3D height map and its section at the peak into dir
+        void writeHeightMap
+        (
+            const fileName& dir,
+            const depositGeometry::heightMap& m
+        );
 
         //- No copy construct
         depositProfile(const depositProfile&) = delete;

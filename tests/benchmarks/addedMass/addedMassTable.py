@@ -66,11 +66,7 @@ def readRun(case):
     r['a1'] = vy[0]/t[0]/a0
     r['a5'] = vy[-1]/t[-1]/a0
     r['e'] = (R + 1)*(1/r['a'] - 1)
-    r['cpu'] = None
-    with open(os.path.join(case, 'log.blockSettlingFoam')) as f:
-        for line in f:
-            if line.startswith('ExecutionTime = '):
-                r['cpu'] = float(line.split()[2])
+    r['cpu'] = bt.executionTime(case)
     return r
 
 

@@ -19,6 +19,8 @@ coveredCells(case, time=None)
     (time: the case's latest time folder when None)
 meshCells(case)
     number of cells, from <case>/log.blockMesh
+executionTime(case, log='log.blockSettlingFoam')
+    the last ExecutionTime of a solver log [CPU s] (None if it has none)
 median(values), table(header, rows) (markdown), writeTable(path, header, rows)
 """
 import os
@@ -70,6 +72,16 @@ def meshCells(case):
             if 'nCells:' in line:
                 return int(line.split()[1])
     raise RuntimeError(case + '/log.blockMesh: no nCells')
+
+
+def executionTime(case, log='log.blockSettlingFoam'):
+    """The last ExecutionTime [CPU s] of a case's solver log, None if none."""
+    cpu = None
+    with open(os.path.join(case, log)) as f:
+        for line in f:
+            if line.startswith('ExecutionTime = '):
+                cpu = float(line.split()[2])
+    return cpu
 
 
 def latestTime(case):

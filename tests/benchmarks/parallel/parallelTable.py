@@ -7,6 +7,9 @@ import os, sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'common'))
 import benchTools as bt
 case, reps, np_, machine, nB = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4], sys.argv[5]
+name = sys.argv[6] if len(sys.argv) > 6 else 'parallel'
+threeD = name.endswith('3D')
+target = 1.8 if threeD else 1.7
 cells = bt.meshCells(case)
 res = {}
 for tag in ('serial', 'np%d' % np_):
@@ -42,21 +45,25 @@ notes = ['Machine: ' + machine + '.',
          'shared memory bandwidth, cache and clock). The parallel run reaches %.0f %% '
          'of that bound.' % (np_, bt.fmt(tWall), bt.fmt(s['wall']), np_, bt.fmt(bound),
                              np_, 100*speedup/bound),
-         'Case: 2D lid-driven box, %d cells, %s disks of d/16, %d fixed steps, '
+         'Case: %s, %d cells, %s %s, %d fixed steps, '
          '%d interleaved runs each; decomposePar simple (%d 1 1); Open MPI with '
-         'mpi_yield_when_idle 1 (a waiting rank gives its core away). Target of issue 7: '
-         'speed-up 1.7 (%s). The machine is shared: another process on a core '
+         'mpi_yield_when_idle 1 (a waiting rank gives its core away). Target of issue %s: '
+         'speed-up %g (%s). The machine is shared: another process on a core '
          'slows the parallel run more than the serial one (load average at the '
          'end: %s). The last column compares the CPU seconds of the master '
          'rank with the serial ones: a lower bound of the speed-up of one '
          'rank\'s work (its CPU time includes some polling while it waits), '
          'which the wall-clock speed-up approaches on an otherwise idle '
          'machine; it is not a measured wall time.'
-         % (cells, nB, s['steps'], reps, np_, 'met' if speedup >= 1.7 else 'not met',
+         % ('3D lid-driven cube' if threeD else '2D lid-driven box', cells, nB,
+            'armour cubes of 8 spheres of 1.2 cm in cells of 5 mm' if threeD
+            else 'disks of d/16', s['steps'], reps, np_, '20' if threeD else '7',
+            target, 'met' if speedup >= target else 'not met',
             open('/proc/loadavg').read().split()[0])]
-bt.writeTable('parallel.md', header, rows,
-              '### Parallel speed-up (tests/benchmarks/parallel)', notes)
-open('parallel.csv', 'w').write(
+bt.writeTable(name + '.md', header, rows,
+              '### Parallel speed-up%s (tests/benchmarks/parallel%s)'
+              % (', 3D' if threeD else '', ' -3d' if threeD else ''), notes)
+open(name + '.csv', 'w').write(
     'run,wall,cpu,flow,coupling,DEM,speedup\n' +
     'serial,%g,%g,%g,%g,%g,1\n' % tuple(s[k] for k in ('wall', 'cpu', 'flow', 'coupling', 'DEM')) +
     'np%d,%g,%g,%g,%g,%g,%g\n' % ((np_,) + tuple(p[k] for k in ('wall', 'cpu', 'flow', 'coupling', 'DEM')) + (speedup,)) +
@@ -71,7 +78,7 @@ for k, col in (('flow', 'C0'), ('coupling', 'C1'), ('DEM', 'C2')):
     ax.bar([0, 1], v, bottom=bottom, color=col, label=k + ' (CPU, master)')
     bottom = [b + y for b, y in zip(bottom, v)]
 ax.plot([0, 1], [s['wall'], p['wall']], 'ko', label='wall s/step')
-ax.plot([1], [s['wall']/1.7], 'r_', ms=30, label='target (serial / 1.7)')
+ax.plot([1], [s['wall']/target], 'r_', ms=30, label='target (serial / %g)' % target)
 ax.plot([1], [s['wall']/bound], 'b_', ms=30,
         label='throughput bound (%d serial at once)' % np_)
 ax.set_xticks([0, 1]); ax.set_xticklabels(['serial', '-np %d' % np_])
@@ -79,5 +86,5 @@ ax.set_ylabel('s per time step')
 ax.set_title('%d cells, %s blocks: speed-up %.2f' % (cells, nB, speedup))
 ax.legend(fontsize=7)
 fig.tight_layout()
-fig.savefig('parallel.png', dpi=100)
-print(open('parallel.md').read())
+fig.savefig(name + '.png', dpi=100)
+print(open(name + '.md').read())

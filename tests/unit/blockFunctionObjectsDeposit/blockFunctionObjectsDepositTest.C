@@ -6,6 +6,9 @@
     shape: a single disc, a hexagonally packed triangle of discs (known
     height, footprint and 60 degree flanks), a smooth 30 degree heap, a pile
     with a stray block;
+  - the 3D height map: one sphere on the bed (its cap, area pi r^2), a
+    square of four touching spheres under a fifth (the pyramid's height,
+    peak and covered area), bad input;
   - bandDistribution (the banding of PkSGS): edges, end bins, sums to 1.
 \*---------------------------------------------------------------------------*/
 
@@ -160,6 +163,56 @@ TEST(depositGeometry, emptyPileAndBadInput)
     EXPECT_EQ(m.reposeAngleDeg, -1);
     EXPECT_THROW(envelope({}, 0, 1, 0), std::invalid_argument);
     EXPECT_THROW(measure({{0, 1, 1}}, 0.1, 0, 0.8, 0.2, p), std::invalid_argument);
+}
+
+
+TEST(depositGeometry, heightMapOfOneSphereIsItsCap)
+{
+    const double r = 0.01, ds = r/50;
+    const heightMap m = mapHeights({{0.2, -0.1, r, r}}, ds);
+    EXPECT_NEAR(m.peakHeight, 2*r, 1e-3*r);
+    EXPECT_NEAR(m.peakS, 0.2, ds);
+    EXPECT_NEAR(m.peakT, -0.1, ds);
+    // Covered cells: centres within r of the sphere's axis
+    EXPECT_NEAR(m.area, M_PI*r*r, 0.02*M_PI*r*r);
+    for (int k = 0; k < m.ns; ++k)
+    {
+        for (int l = 0; l < m.nt; ++l)
+        {
+            const double a = m.s(k) - 0.2, b = m.t(l) + 0.1;
+            const double q = r*r - a*a - b*b;
+            EXPECT_NEAR(m.at(k, l), q >= 0 ? r + std::sqrt(q) : 0.0, 1e-12);
+        }
+    }
+}
+
+
+TEST(depositGeometry, heightMapOfAPyramid)
+{
+    // Four touching spheres on the bed at (+-r, +-r), a fifth on top of
+    // them at the centre: its centre at r + sqrt(2) r
+    const double r = 0.005, ds = r/40;
+    std::vector<sphere> p;
+    for (const double a : {-r, r})
+    {
+        for (const double b : {-r, r})
+        {
+            p.push_back({a, b, r, r});
+        }
+    }
+    p.push_back({0, 0, r + std::sqrt(2.0)*r, r});
+    const heightMap m = mapHeights(p, ds);
+    EXPECT_NEAR(m.peakHeight, 2*r + std::sqrt(2.0)*r, 1e-3*r);
+    EXPECT_NEAR(m.peakS, 0, ds);
+    EXPECT_NEAR(m.peakT, 0, ds);
+    // The four base spheres' disks (4 pi r^2: they touch in points only)
+    // and the hole between them, (4 - pi) r^2, under the top sphere's disk
+    EXPECT_NEAR(m.area, (3*M_PI + 4)*r*r, 0.01*(3*M_PI + 4)*r*r);
+    EXPECT_EQ(m.ns, 160);
+    EXPECT_EQ(m.nt, 160);
+
+    EXPECT_THROW(mapHeights(p, 0), std::invalid_argument);
+    EXPECT_EQ(mapHeights({}, ds).area, 0);
 }
 
 
