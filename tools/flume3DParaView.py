@@ -100,20 +100,16 @@ def main():
     Hide(flow, view)
 
     # Side view along -z (the spheres in front of the mid-plane, z > 0, show)
-    view.CameraPosition = [0, 0.1, 1.0]
-    view.CameraFocalPoint = [0, 0.1, 0]
-    view.CameraViewUp = [0, 1, 0]
-    view.ResetCamera()
-    Render(view)
-    SaveScreenshot(os.path.join(out, 'paraview_side.png'), view, ImageResolution=[1400, 900])
-
-    # Perspective from above one side of the flume
-    view.CameraPosition = [0.25, 0.35, 0.45]
-    view.CameraFocalPoint = [0, 0.03, 0]
-    view.CameraViewUp = [0, 1, 0]
-    view.ResetCamera()
-    Render(view)
-    SaveScreenshot(os.path.join(out, 'paraview_3d.png'), view, ImageResolution=[1400, 900])
+    # and a perspective from above one side of the flume
+    for name, position, focus in (('side', [0, 0.1, 1.0], [0, 0.1, 0]),
+                                  ('3d', [0.25, 0.35, 0.45], [0, 0.03, 0])):
+        view.CameraPosition = position
+        view.CameraFocalPoint = focus
+        view.CameraViewUp = [0, 1, 0]
+        view.ResetCamera()
+        Render(view)
+        SaveScreenshot(os.path.join(out, 'paraview_%s.png' % name), view,
+                       ImageResolution=[1400, 900])
     print('flume3DParaView.py: t = %g s (blocks of t = %g s): %s, %s'
           % (time, tBlocks, os.path.join(out, 'paraview_side.png'),
              os.path.join(out, 'paraview_3d.png')))
