@@ -18,9 +18,11 @@ the table), the alpha weighting/exclusion and cellZone of the post-processing
 pass, the ready-made includes, the near-bed line sample and a laminar run
 (no nut: P = 0, the table holds only "below" rows).
 
-Usage: check.py <case dir> [-parallel]; exit 0 when all checks pass
+Usage: check.py <case dir> [-parallel | -3d]; exit 0 when all checks pass
 (-parallel: only the checks at the written times, for a reconstructed run on
-2 processors)."""
+2 processors; -3d: the same checks on the 3D form of the case, 24 x 16 x 4
+cells, cyclic also in z, where the gradient has a dU/dz = (U[k+1] - U[k-1]) /
+(2 dx) part and S all nine components)."""
 import glob
 import os
 import sys
@@ -30,13 +32,37 @@ import blockTables
 from regressionTools import read_internal_field, check, report, failures
 
 NX, NY, DX, DEPTH = 24, 16, 1.0 / 16, 0.0625
+NZ = 1                 # 4 in the 3D form (use3D)
 N = NX * NY
 V = DX * DX * DEPTH
 TOL = 1e-10            # relative, round-off of 17-digit ASCII fields
 
 
+def use3D():
+    """The 3D form: 24 x 16 x 4 cells of side DX, cyclic in x and z."""
+    global NZ, N, V
+    NZ = 4
+    N = NX * NY * NZ
+    V = DX ** 3
+
+
+def strain3D(U):
+    """S:S per cell from Gauss linear gradient on the uniform 3D mesh."""
+    u = U.reshape(NZ, NY, NX, 3)                 # blockMesh: x fastest, then y, z
+    ddx = (np.roll(u, -1, axis=2) - np.roll(u, 1, axis=2)) / (2 * DX)
+    ddz = (np.roll(u, -1, axis=0) - np.roll(u, 1, axis=0)) / (2 * DX)
+    faces = np.zeros((NZ, NY + 1, NX, 3))        # faces j-1/2, walls = 0
+    faces[:, 1:NY] = 0.5 * (u[:, 1:] + u[:, :-1])
+    ddy = (faces[:, 1:] - faces[:, :-1]) / DX
+    G = np.stack([ddx, ddy, ddz], axis=-2)       # G[..., i, j] = d u_j / d x_i
+    S = 0.5 * (G + np.swapaxes(G, -1, -2))
+    return np.sum(S * S, axis=(-1, -2)).ravel()
+
+
 def strain(U):
     """S:S per cell from Gauss linear gradient on the uniform mesh."""
+    if NZ > 1:
+        return strain3D(U)
     u = U[:, :2].reshape(NY, NX, 2)
     ddx = (np.roll(u, -1, axis=1) - np.roll(u, 1, axis=1)) / (2 * DX)
     faces = np.zeros((NY + 1, NX, 2))            # faces j-1/2, walls = 0
@@ -257,6 +283,10 @@ def main(case):
 
 
 if __name__ == '__main__':
+    if len(sys.argv) > 2 and sys.argv[2] == '-3d':
+        use3D()
+        check_times(sys.argv[1], '3D: ')
+        sys.exit(report('3D checks'))
     if len(sys.argv) > 2 and sys.argv[2] == '-parallel':
         # a run on 2 processors, reconstructed: the same exact agreement
         check_times(sys.argv[1], 'parallel: ')
