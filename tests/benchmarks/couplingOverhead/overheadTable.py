@@ -9,8 +9,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'
 import benchTools as bt
 work, reps, steps, machine = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
 pcorrTol = sys.argv[5]
-name = sys.argv[6]
-threeD = name.endswith('3D')
+outName = sys.argv[6]
+threeD = outName.endswith('3D')
 blocks = []
 for a in sys.argv[7:]:
     case, n, label = a.split(':')
@@ -62,7 +62,7 @@ targets = []
 limits = (('0', 1.05), ('100', 1.2)) if threeD else (('0', 1.1), ('100', 1.3))
 for label, limit in limits:
     if label in ratios:
-        targets.append('%s blocks: %.2f x pisoFoam against the target %.1f x (%s)'
+        targets.append('%s blocks: %.2f x pisoFoam against the target %g x (%s)'
                        % (label, ratios[label], limit,
                           'met' if ratios[label] <= limit else 'not met'))
 if threeD:
@@ -74,10 +74,10 @@ else:
 header = ['solver', 'blocks', 'covered cells', 'CPU s/step', 'ratio to pisoFoam',
           'flow s/step', 'coupling s/step', 'DEM s/step', 'wall s/step',
           'wall ratio']
-bt.writeTable(name + '.md', header, rows,
+bt.writeTable(outName + '.md', header, rows,
               '### Coupling overhead%s (tests/benchmarks/couplingOverhead%s)'
               % (', 3D' if threeD else '', ' -3d' if threeD else ''), notes)
-with open(name + '.csv', 'w') as f:
+with open(outName + '.csv', 'w') as f:
     f.write('\n'.join(csv) + '\n')
 
 import matplotlib
@@ -103,5 +103,5 @@ ax.set_ylabel('CPU s per time step')
 ax.set_title('blockSettlingFoam vs pisoFoam, %d cells' % cells)
 ax.legend(fontsize=8)
 fig.tight_layout()
-fig.savefig(name + '.png', dpi=100)
-print(open(name + '.md').read())
+fig.savefig(outName + '.png', dpi=100)
+print(open(outName + '.md').read())
