@@ -362,6 +362,14 @@ int clumpDEM::world::addBlock
     {
         inverseInertiaBody_.push_back(b.inertiaBody.inverse());
     }
+    bodies_.push_back
+    (
+        body
+        {
+            b.x, b.v, b.omega, 1/b.mass,
+            rotation_.back()*inverseInertiaBody_.back()*rotation_.back().transpose()
+        }
+    );
 
     // Smallest effective mass at a contact on this clump:
     // 1/(1/m + (r x n).I^-1 (r x n)) >= 1/(1/m + r^2/lambda_min(I))
@@ -905,8 +913,15 @@ void clumpDEM::world::drift(int b, double h)
                     quaternion(Eigen::AngleAxisd(a1, wHalf.normalized()))*k.q
                 ).normalized();
         }
-        k.omega = invInertiaWorld(b, k.q)*L;
+        // invInertiaWorld(b, k.q), with its rotation matrix kept
+        const tensor R1 = k.q.toRotationMatrix();
+        tensor& invI = bodies_[b].inverseInertia;
+        invI = R1*inverseInertiaBody_[b]*R1.transpose();
+        k.omega = invI*L;
+        rotation_[b] = R1;
+        return;
     }
+    // (R I^-1 R^T stays I^-1: a rotation about z, I^-1 only zz)
     rotation_[b] = k.q.toRotationMatrix();
 }
 

@@ -191,6 +191,16 @@ private:
     // Per block
     std::vector<tensor> rotation_;           // of q (body -> world)
     std::vector<tensor> inverseInertiaBody_;
+    //- What the contact loop reads of a block, in one place: x, v, omega
+    //  and 1/m (0: fixed), copied at each evaluation, and R I^-1 R^T (R of
+    //  rotation_, kept with it)
+    struct body
+    {
+        vector x, v, omega;
+        double inverseMass;
+        tensor inverseInertia;
+    };
+    std::vector<body> bodies_;
     //- Lower bound of the effective mass at a contact on the block,
     //  1/(1/m + r^2/lambda_min(I)), r the bounding radius
     std::vector<double> effectiveMass_;
@@ -228,10 +238,11 @@ private:
         // for a wall face, the element i's image at its position + shift
         // meets the face
         vector shift;
-        // This evaluation (active only): normal (i to j), contact point,
-        // the pair group (contactGroups_)
+        // This evaluation (active only): normal (i to j), contact point
         vector n, p;
-        int group;
+        // The pair group (contactGroups_) of its two bodies and the
+        // group's last entry in the list, from the build
+        int group, groupLast;
     };
     std::vector<neighbour> neighbours_;
 
@@ -244,11 +255,12 @@ private:
     //  lubrication range
     double skin() const;
 
-    //- The active contacts between the same two bodies (blocks lo < hi, or
-    //  block lo and wall -1 - hi), this evaluation: their number, summed
-    //  normal stiffness coefficient kn, kn-weighted contact points and
-    //  normals (oriented from lo), and the dashpot mass per unit kn (0: not
-    //  shared, each contact keeps its own)
+    //- The pairs of bodies of the neighbour list (blocks lo < hi, or block
+    //  lo and wall -1 - hi), found when it is built; their active contacts
+    //  this evaluation: their number, summed normal stiffness coefficient
+    //  kn, kn-weighted contact points and normals (oriented from lo), and
+    //  the dashpot mass per unit kn (0: not shared, each contact keeps its
+    //  own)
     struct contactGroup
     {
         int lo, hi, n;
@@ -256,9 +268,13 @@ private:
         vector kp, kNormal;         // points as seen from lo
         double massPerK;
         vector shiftHi;             // hi seen from lo at its position + it
+        int last;                   // the list's last entry of the pair
+        unsigned stamp;             // the evaluation its sums are of
     };
+    //- The evaluation (computeForcesWith) count, for contactGroup::stamp
+    unsigned groupStamp_ = 0;
     std::vector<contactGroup> contactGroups_;
-    //- Per block: its groups this evaluation (as lo)
+    //- Per block: its groups (as lo), while the list is built
     std::vector<std::vector<int>> blockGroups_;
     //- Indices of the active neighbours this evaluation
     std::vector<int> activeNeighbours_;
@@ -327,7 +343,8 @@ private:
 
     //- Effective mass of the pair (blocks bi, bj; bj < 0 a wall) at the
     //  contact point p with normal n: 1/m* = sum over the free blocks of
-    //  1/m + (r x n).I^-1 (r x n), r = p - x (a fixed block adds nothing)
+    //  1/m + (r x n).I^-1 (r x n), r = p - x (a fixed block adds nothing);
+    //  from bodies_ (the contact loop's copy of the blocks)
     double massAt
     (
         int bi, int bj, const vector& n, const vector& p,
@@ -362,7 +379,7 @@ private:
         double gap, double Rstar
     );
 
-    //- Group index of the contact of neighbour e (made if new)
+    //- Group index of the pair of neighbour e (made if new; list build)
     int groupOf(const neighbour& e);
     contactCoeffs coeffsFor(int i, int j, double mstar) const;
     bool carried(int i, int j, contact& c) const;

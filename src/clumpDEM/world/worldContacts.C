@@ -42,12 +42,12 @@ double clumpDEM::world::massAt
     double inv = 0;
     for (const int b : {bi, bj})
     {
-        if (b < 0 || blocks_[b].fixed) continue;
-        const vector arm = b == bi ? vector(p - blocks_[b].x) : vector(p - shiftJ - blocks_[b].x);
+        if (b < 0) continue;
+        const body& k = bodies_[b];
+        if (k.inverseMass == 0) continue;       // fixed
+        const vector arm = b == bi ? vector(p - k.x) : vector(p - shiftJ - k.x);
         const vector w = arm.cross(n);
-        const tensor& R = rotation_[b];
-        inv += 1/blocks_[b].mass
-          + w.dot(R*(inverseInertiaBody_[b]*(R.transpose()*w)));
+        inv += k.inverseMass + w.dot(k.inverseInertia*w);
     }
     // Two fixed blocks never form a pair; a fixed block on a wall neither
     return 1/inv;
@@ -74,7 +74,7 @@ int clumpDEM::world::groupOf(const neighbour& e)
 {
     int lo = e.blockI, hi = e.blockJ >= 0 ? e.blockJ : -1 - wallGroup_[-1 - e.j];
     if (hi >= 0 && hi < lo) std::swap(lo, hi);
-    // The contacts of a pair of bodies mostly follow each other in the list
+    // The entries of a pair of bodies mostly follow each other in the list
     if (!contactGroups_.empty())
     {
         const contactGroup& last = contactGroups_.back();
@@ -93,7 +93,7 @@ int clumpDEM::world::groupOf(const neighbour& e)
         contactGroup
         {
             lo, hi, 0, 0, vector::Zero(), vector::Zero(), 0,
-            e.blockI == lo ? e.shift : vector(-e.shift)
+            e.blockI == lo ? e.shift : vector(-e.shift), -1, groupStamp_
         }
     );
     return blockGroups_[lo].back();
@@ -244,7 +244,7 @@ void clumpDEM::world::buildNeighbours()
         neighbour e
         {
             i, j, bi, bj, ri, rs, false, contact(), 0, shift,
-            vector::Zero(), vector::Zero(), -1
+            vector::Zero(), vector::Zero(), -1, -1
         };
         e.active = carried(i, j, e.c);
         neighbours_.push_back(e);
@@ -339,6 +339,27 @@ void clumpDEM::world::buildNeighbours()
             }
         }
     }
+
+    // The pair group of every entry: its two bodies are fixed until the
+    // next build, so each entry finds its group here once, not at every
+    // evaluation; and the group's last entry
+    if (int(blockGroups_.size()) != nBlocks())
+    {
+        blockGroups_.assign(nBlocks(), {});
+    }
+    else
+    {
+        for (const contactGroup& g : contactGroups_) blockGroups_[g.lo].clear();
+    }
+    contactGroups_.clear();
+    for (int k = 0; k < int(neighbours_.size()); ++k)
+    {
+        neighbour& e = neighbours_[k];
+        e.group = groupOf(e);
+        contactGroups_[e.group].last = k;
+    }
+    for (neighbour& e : neighbours_) e.groupLast = contactGroups_[e.group].last;
+
     elementPositionAtBuild_ = elementPosition_;
     rebuild_ = false;
 }

@@ -7,7 +7,10 @@ Description
     law's force() is inlined: element positions, neighbour-list rebuild when
     an element moved more than half the skin, overlap and normal of every
     listed pair, the law's force at the middle of the overlap, its sum into
-    the blocks' forces and torques (about their centres of mass).
+    the blocks' forces and torques (about their centres of mass).  One pass
+    over the list: a contact's force follows as soon as its pair group is
+    complete (the pass is beyond the group's last entry), in the list's
+    order, while the entries are in the cache.
 
     Instantiated by contactModelKernel<Law>::computeForces (one per law).
 \*---------------------------------------------------------------------------*/
@@ -26,12 +29,12 @@ inline void clumpDEM::world::contactForce
 )
 {
     // Relative velocity of i to j at the contact point; n points from i to j
-    const block& ki = blocks_[bi];
+    const body& ki = bodies_[bi];
     // cc: c's coefficients with the dashpots of its pair group
     vector rel = ki.v + ki.omega.cross(p - ki.x);
     if (bj >= 0)
     {
-        const block& kj = blocks_[bj];
+        const body& kj = bodies_[bj];
         rel -= kj.v + kj.omega.cross(p - shiftJ - kj.x);
     }
     const double vn = rel.dot(n);
@@ -48,7 +51,7 @@ inline void clumpDEM::world::contactForce
     if (bj >= 0)
     {
         force_[bj] -= F;
-        torque_[bj] -= (p - shiftJ - blocks_[bj].x).cross(F);
+        torque_[bj] -= (p - shiftJ - bodies_[bj].x).cross(F);
     }
 }
 
@@ -96,8 +99,14 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
     {
         force_[b].setZero();
         torque_[b].setZero();
+        const block& k = blocks_[b];
+        body& kb = bodies_[b];
+        kb.x = k.x;
+        kb.v = k.v;
+        kb.omega = k.omega;
+        kb.inverseMass = k.fixed ? 0 : 1/k.mass;
         const tensor& R = rotation_[b];
-        const vector& x = blocks_[b].x;
+        const vector& x = k.x;
         for (int i = blockStart_[b]; i < blockStart_[b + 1]; ++i)
         {
             elementPosition_[i] = x + R*elementOffset_[i];
@@ -117,16 +126,22 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
     if (moved) buildNeighbours();
     if (!faces_.empty()) evaluateFaces();
 
-    // Pass 1: overlap, normal and point of every listed pair; the active
-    // ones into their pair groups, the film force on those in its range
+    // One pass over the list: overlap, normal and point of every listed
+    // pair, the active ones into their pair groups, the film force on
+    // those in its range; and the forces of the active contacts, in the
+    // list's order, as soon as the groups they are in are complete (the
+    // pass is beyond the group's last entry), while their entries are
+    // still in the cache
     const bool lubricating = lubrication_.on();
     const double margin = settings_.contactMargin;
-    for (const contactGroup& g : contactGroups_) blockGroups_[g.lo].clear();
-    contactGroups_.clear();
+    // (a group's sums are reset by its first active contact of this
+    // evaluation: one that has not seen this stamp)
+    ++groupStamp_;
     activeNeighbours_.clear();
-    if (int(blockGroups_.size()) != nb) blockGroups_.assign(nb, {});
     int nActive = 0;
-    for (neighbour& e : neighbours_)
+
+    // Overlap, normal and point of entry e; if active, into its group
+    auto evaluate = [&](neighbour& e)
     {
         const vector& pi = elementPosition_[e.i];
         vector n;
@@ -137,7 +152,8 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
             const double d2 = d.squaredNorm();
             if (d2 >= e.contactDistance*e.contactDistance)
             {
-                e.active = false;
+                // (not written when it is already: the entry stays clean)
+                if (e.active) e.active = false;
                 if (lubricating)
                 {
                     const double dist = std::sqrt(d2);
@@ -148,7 +164,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
                         e, d/dist, pi, ri, dist - ri - rj, rStar(ri, rj)
                     );
                 }
-                continue;
+                return;
             }
             const double dist = std::sqrt(d2);
             delta = e.contactDistance - dist;
@@ -160,13 +176,13 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
             delta = e.faceDelta;
             if (delta <= 0)
             {
-                e.active = false;
+                if (e.active) e.active = false;
                 if (lubricating && delta > -1e300)
                 {
                     const double ri = elementRadius_[e.i];
                     lubricationForce(e, e.n, pi, ri, margin - delta, ri);
                 }
-                continue;
+                return;
             }
             n = e.n;
         }
@@ -176,7 +192,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
             delta = e.reachI - (pi - wl.point).dot(wl.normal);
             if (delta <= 0)
             {
-                e.active = false;
+                if (e.active) e.active = false;
                 if (lubricating)
                 {
                     const double ri = elementRadius_[e.i];
@@ -185,7 +201,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
                         e, -wl.normal, pi, ri, margin - delta, ri
                     );
                 }
-                continue;
+                return;
             }
             n = -wl.normal;
         }
@@ -201,9 +217,20 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
         e.c.delta = delta;
         e.n = n;
         e.p = p;
-        e.group = groupOf(e);
         activeNeighbours_.push_back(int(&e - neighbours_.data()));
         contactGroup& g = contactGroups_[e.group];
+        if (g.stamp != groupStamp_)
+        {
+            // The group's first active contact: sums from zero, hi seen
+            // from lo through this contact's shift
+            g.stamp = groupStamp_;
+            g.n = 0;
+            g.K = 0;
+            g.kp.setZero();
+            g.kNormal.setZero();
+            g.massPerK = 0;
+            g.shiftHi = e.blockI == g.lo ? e.shift : vector(-e.shift);
+        }
         const double k = e.c.c.kn;
         ++g.n;
         g.K += k;
@@ -212,8 +239,7 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
         g.kp += k*(e.blockI == g.lo ? p : vector(p - e.shift));
         g.kNormal += (e.blockI == g.lo ? k : -k)*n;
         ++nActive;
-    }
-    nActiveContacts_ = nActive;
+    };
 
     // The contacts between two bodies act in parallel: their dashpots
     // share the pair's effective mass M (at the kn-weighted centre of the
@@ -222,31 +248,57 @@ void clumpDEM::world::computeForcesWith(const Law& law, double h)
     // rebounds with e). A lone contact keeps its own m* (from its start), and
     // so do contacts whose normals disagree (|sum kn n| < K/2: a block held
     // from opposite sides), which are not in parallel
-    for (contactGroup& g : contactGroups_)
+    auto share = [&](contactGroup& g)
     {
         const double kn = g.kNormal.norm();
-        if (g.n < 2 || kn < 0.5*g.K) continue;
+        if (g.n < 2 || kn < 0.5*g.K) return;
         const vector nm = g.kNormal/kn;
         const int bj = g.hi >= 0 ? g.hi : -1;
         g.massPerK = massAt(g.lo, bj, nm, g.kp/g.K, g.shiftHi)/g.K;
-    }
+    };
 
-    // Pass 2: the forces
-    for (const int k : activeNeighbours_)
+    // The force of active entry e (its group complete)
+    auto contactForceOf = [&](neighbour& e)
     {
-        neighbour& e = neighbours_[k];
         const contactGroup& g = contactGroups_[e.group];
-        if (!(g.massPerK > 0))
-        {
-            contactForce(law, e.blockI, e.blockJ, e.n, e.p, e.c.c, e.c, h, e.shift);
-            continue;
-        }
         contactCoeffs cc = e.c.c;
-        const double f = std::sqrt(g.massPerK*cc.kn/e.c.mass);
-        cc.cn *= f;
-        cc.ct *= f;
+        if (g.massPerK > 0)
+        {
+            const double f = std::sqrt(g.massPerK*cc.kn/e.c.mass);
+            cc.cn *= f;
+            cc.ct *= f;
+        }
         contactForce(law, e.blockI, e.blockJ, e.n, e.p, cc, e.c, h, e.shift);
+    };
+
+    // The film forces are summed into the blocks during the pass: the
+    // contact forces then wait for its end, added after them as they
+    // always were
+    const int nn = int(neighbours_.size());
+    int next = 0;
+    for (int a = 0; a < nn; ++a)
+    {
+        neighbour& e = neighbours_[a];
+        evaluate(e);
+        if (e.groupLast == a)
+        {
+            contactGroup& g = contactGroups_[e.group];
+            if (g.stamp == groupStamp_) share(g);
+        }
+        if (lubricating) continue;
+        while (next < int(activeNeighbours_.size()))
+        {
+            neighbour& en = neighbours_[activeNeighbours_[next]];
+            if (en.groupLast > a) break;
+            contactForceOf(en);
+            ++next;
+        }
     }
+    for (; next < int(activeNeighbours_.size()); ++next)
+    {
+        contactForceOf(neighbours_[activeNeighbours_[next]]);
+    }
+    nActiveContacts_ = nActive;
 
     if (twoD)
     {

@@ -278,7 +278,9 @@ void clumpDEM::world::read(std::istream& is)
     forcesValid_ = fv;
     for (int b = 0; b < nBlocks(); ++b)
     {
-        rotation_[b] = blocks_[b].q.toRotationMatrix();
+        const tensor R = blocks_[b].q.toRotationMatrix();
+        rotation_[b] = R;
+        bodies_[b].inverseInertia = R*inverseInertiaBody_[b]*R.transpose();
         positionAfterAdvance_[b] = blocks_[b].x;
         orientationAfterAdvance_[b] = blocks_[b].q;
     }
