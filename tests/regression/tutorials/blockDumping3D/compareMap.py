@@ -15,22 +15,7 @@ import glob
 import os
 import sys
 
-
-def header(path):
-    values = {}
-    with open(path) as f:
-        for line in f:
-            if not line.startswith('#'):
-                break
-            w = line[1:].split()
-            if len(w) == 3 and w[1] == ':':
-                values[w[0]] = float(w[2])
-            elif len(w) == 2:
-                try:
-                    values[w[0]] = float(w[1])
-                except ValueError:
-                    pass
-    return values
+import blockTables
 
 
 def main(case, depositFile):
@@ -40,15 +25,15 @@ def main(case, depositFile):
         print('FAIL: no postProcessing/mound/<time>/heightMap.dat')
         return 1
     last = times[-1]
-    m = header(last)
+    m = {k: float(v) for k, v in blockTables.read(last).header.items()}
     d = {}
     with open(depositFile) as f:
         for line in f:
             w = line.split()
             if len(w) == 2:
                 d[w[0]] = float(w[1])
-    section = [tuple(map(float, l.split())) for l in open(os.path.join(os.path.dirname(last), 'crossSection.dat'))
-               if l.strip() and not l.startswith('#')]
+    section = blockTables.read(os.path.join(os.path.dirname(last), 'crossSection.dat'))
+    section = list(zip(section['t'], section['H'])) if len(section) else []
     checks = [
         ('peak height %.4g m against %.4g m' % (m.get('peakHeight', -1), d['peakHeight']),
          abs(m.get('peakHeight', -1) - d['peakHeight']) <= 2e-3),
